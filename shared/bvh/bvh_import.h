@@ -1,0 +1,46 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "shared/anim/skeleton.h"
+#include "shared/bvh/bvh_document.h"
+#include "shared/bvh/role_map.h"
+
+namespace mmrl {
+
+enum class UpAxis { Auto, Y, Z };
+
+struct ImportOptions {
+  double scale = 0.0;          // file units -> metres; 0 = infer from leg length (or cm/CMU-unit heuristics)
+  UpAxis up = UpAxis::Auto;    // Z-up files are turned Y-up
+  double target_fps = 60.0;    // resampled with slerp (rotations) and lerp (positions)
+  bool remove_reference_pose = true;  // drop an added T-pose / reference first frame
+  bool remove_broken_frames = true;   // all-zero rows, frozen starts
+  std::string role_map_json;   // optional role override (see role_map.h)
+};
+
+struct ImportReport {
+  double scale = 1.0;
+  UpAxis up = UpAxis::Y;
+  int frames_in = 0, frames_out = 0;
+  int dropped_reference = 0, dropped_broken = 0;
+  std::vector<std::string> warnings;
+};
+
+struct ImportedClip {
+  Skeleton skeleton;  // End Sites removed, metres, Y up
+  RoleMap roles;
+  Clip clip;          // at target_fps
+  ImportReport report;
+};
+
+ImportedClip import_bvh(const BvhDocument& doc, const std::string& name, const ImportOptions& options = {});
+ImportedClip import_bvh_file(const std::string& path, const ImportOptions& options = {});
+
+// Left/right mirror (augmentation): swaps joints whose names differ by a left/right marker and
+// reflects across the character's sagittal (YZ) plane. Returns a clip on the same skeleton.
+Clip mirror_clip(const Skeleton& skeleton, const Clip& clip);
+// Index of each joint's mirror partner (itself when unpaired).
+std::vector<int> mirror_map(const Skeleton& skeleton);
+
+}  // namespace mmrl

@@ -1,0 +1,47 @@
+#pragma once
+#include "shared/env/env.h"
+
+namespace mmrl {
+
+struct PlaneEnvConfig {
+  float step_seconds = 0.2f;
+  float goal_area = 5.0f;          // goal sampled in goal_area x goal_area around the start
+  float goal_min_distance = 1.0f;
+  float success_radius = 0.5f;
+  float success_bonus = 10.0f;
+  int max_steps = 200;             // timeout at t >= max_steps
+  float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
+};
+
+// Observation: [c (15, normalized feature of the frame playing), g (2: goal x,z in root frame * goal_obs_scale)].
+class PlaneEnv : public Env {
+ public:
+  PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig config = {});
+  const ObservationLayout& observation_layout() const override { return layout_; }
+  void reset(std::mt19937_64& rng) override;
+  void observe(float* obs) const override;
+  bool begin_step(const float* action, float* query27, StepInfo& info) override;
+  void end_step(const SearchResult& result, StepInfo& info) override;
+  Matcher& matcher() override { return matcher_; }
+  const Matcher& matcher() const override { return matcher_; }
+  std::string name() const override { return "plane"; }
+
+  void set_goal(const Vec3& world_goal) { goal_ = world_goal; }  // the page retargets on click
+  const Vec3& goal() const { return goal_; }
+  Vec2 goal_local() const;  // metres, root frame (x, z)
+  int steps() const { return t_; }
+  const PlaneEnvConfig& config() const { return config_; }
+
+ private:
+  const Database* db_;
+  PlaneEnvConfig config_;
+  Matcher matcher_;
+  ObservationLayout layout_;
+  Vec3 goal_ = Vec3::Zero();
+  int t_ = 0;
+};
+
+// Clamps an action into the database's trajectory feature range; false on NaN/inf.
+bool sanitize_action(const Database& db, const float* in12, float* out12);
+
+}  // namespace mmrl

@@ -1,0 +1,78 @@
+#pragma once
+// The motion-matching controller: plays database frames, searches with
+// [c of the frame now playing, trajectory t given from outside], jumps to the best
+// frame with inertialized transitions, and integrates root motion into a world transform.
+#include <vector>
+
+#include "shared/search/search.h"
+
+namespace mmrl {
+
+struct MatcherConfig {
+  float search_interval = 0.2f;       // seconds between automatic searches (0 = only when asked)
+  float inertialize_halflife = 0.1f;  // seconds
+  bool full_pose = true;              // false: fast path, only root + frame index advance
+  float transition_cost_bias = 0.0f;  // a search must beat the current frame's cost by this much
+};
+
+class Matcher {
+ public:
+  Matcher(const Database& db, const SearchIndex& index, MatcherConfig config = {});
+
+  // Starts playing `frame` with the root at `position` facing `yaw` (radians about +Y; 0 = +Z).
+  void reset(int frame, const Vec3& position, float yaw);
+
+  // The query that would be searched: current frame's c (normalized) + the given t (normalized, 12).
+  void build_query(const float* trajectory12, float* query27) const;
+  // Searches with that query and transitions to the result (unless it is the frame playing).
+  SearchResult search_and_transition(const float* trajectory12);
+  // Transitions to a chosen frame (the batched path: search done elsewhere).
+  void transition_to(int frame);
+
+  // Advances by dt seconds (frames at the database rate). With full_pose the pose output updates.
+  // With search_interval > 0 and a trajectory set via set_trajectory, searches automatically.
+  void advance(float dt);
+  void set_trajectory(const float* trajectory12);  // used by automatic searches
+
+  int frame() const { return frame_; }
+  const Vec3& root_position() const { return root_position_; }
+  const Quat& root_rotation() const { return root_rotation_; }
+  float root_yaw() const;
+  // Current normalized feature of the frame playing (27).
+  const float* current_feature() const { return db_->feature(frame_); }
+
+  // Full pose (valid with full_pose): world transforms of every joint, joint 0 = root.
+  const std::vector<Vec3>& world_positions() const { return world_positions_; }
+  const std::vector<Quat>& world_rotations() const { return world_rotations_; }
+  int searches() const { return searches_; }
+  int transitions() const { return transitions_; }
+  const MatcherConfig& config() const { return config_; }
+  const Database& database() const { return *db_; }
+
+  // Local <-> world for ground points relative to the current root.
+  Vec3 to_local(const Vec3& world_point) const;
+  Vec3 to_world(const Vec3& local_point) const;
+
+ private:
+  void update_pose();
+  const Database* db_;
+  const SearchIndex* index_;
+  MatcherConfig config_;
+  int frame_ = 0;
+  float frame_time_ = 0.0f;  // fractional frame accumulator (seconds)
+  float search_timer_ = 0.0f;
+  Vec3 root_position_ = Vec3::Zero();
+  Quat root_rotation_ = Quat::Identity();
+  std::vector<float> trajectory_;
+  // Inertialization offsets per joint (Holden's decaying spring offsets).
+  std::vector<Vec3> offset_positions_, offset_velocities_;
+  std::vector<Vec3> offset_rotations_, offset_angular_velocities_;  // scaled-angle-axis
+  std::vector<Vec3> local_positions_, local_velocities_;
+  std::vector<Quat> local_rotations_;
+  std::vector<Vec3> local_angular_velocities_;
+  std::vector<Vec3> world_positions_;
+  std::vector<Quat> world_rotations_;
+  int searches_ = 0, transitions_ = 0;
+};
+
+}  // namespace mmrl

@@ -1,0 +1,23 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Real mocap lives beside the project (never in it); tests that need it skip cleanly
+# only when the folder is absent, and say so.
+get_filename_component(_mocap_default "${PROJECT_SOURCE_DIR}/../shared/mocap" ABSOLUTE)
+set(MMRL_MOCAP_DIR "${_mocap_default}" CACHE PATH "Folder with cmu16/ and cmu-mb/ real mocap")
+
+add_library(mmrl_catch_main STATIC catch_main.cpp)
+target_link_libraries(mmrl_catch_main PUBLIC Catch2::Catch2)
+target_include_directories(mmrl_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+mmrl_add_tests(anim DEPS mmrl_anim)
+mmrl_add_tests(bvh DEPS mmrl_bvh)
+mmrl_add_tests(synth DEPS mmrl_synth mmrl_db)
+mmrl_add_tests(db DEPS mmrl_db mmrl_synth)
+mmrl_add_tests(search DEPS mmrl_search mmrl_synth)
+mmrl_add_tests(matcher DEPS mmrl_matcher mmrl_synth)
+mmrl_add_tests(env DEPS mmrl_env mmrl_synth)
+mmrl_add_tests(realdata DEPS mmrl_core)
+if(MMRL_BUILD_NATIVE)
+  mmrl_add_tests(ppo DEPS mmrl_ppo mmrl_onnx mmrl_core)
+endif()
