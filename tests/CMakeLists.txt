@@ -12,7 +12,7 @@ target_include_directories(mmrl_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 mmrl_add_tests(anim DEPS mmrl_anim)
 mmrl_add_tests(bvh DEPS mmrl_bvh)
-mmrl_add_tests(synth DEPS mmrl_synth mmrl_db)
+mmrl_add_tests(synth DEPS mmrl_synth)
 mmrl_add_tests(db DEPS mmrl_db mmrl_synth)
 mmrl_add_tests(search DEPS mmrl_search mmrl_synth)
 mmrl_add_tests(matcher DEPS mmrl_matcher mmrl_synth)
