@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The main job: set-up, build the core natively and to WebAssembly, make sure the default
+# policies exist (train them if not), build the web demo and serve it on localhost.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/env.sh
+PORT=${PORT:-8080}
+
+scripts/setup.sh
+echo "== native build";  scripts/build-native.sh
+echo "== wasm build";    scripts/build-wasm.sh
+
+# Scripted walk: the matcher on the synthesized default database, printed.
+build/native/native/mmrl walk --seconds 12
+
+for env in plane obstacles; do
+  policy=web/public/policies/$env.onnx
+  if [ ! -f "$policy" ]; then
+    echo "== no $policy: training it (see docs/POLICIES.md)"
+    scripts/train-default-policy.sh "$env"
+  fi
+done
+
+echo "== web build";     npm run -s build:web
+echo "== serving"
+exec npm run -s serve -- --port "$PORT"
