@@ -2,7 +2,14 @@
 // The controller a game would ship without RL: a critically damped spring trajectory
 // (Holden-style velocity/rotation springs) heading straight for the target, turned into
 // the 12 normalized trajectory numbers the matcher takes.
-#include "shared/env/env.h"
+//
+// Stateless: each call starts the springs from the frame now playing (database root
+// velocity and angular velocity of matcher.frame(), zero acceleration) in the root's local
+// frame, and predicts +20/+40/+60 frames. The desired velocity of each prediction interval
+// points from the predicted position at its start to the goal, with speed
+// max_speed * min(1, distance / slow_radius), so the trajectory shortens and stops on the
+// target; the desired facing is that direction (kept when the goal is reached).
+#include "shared/env/evaluate.h"
 
 namespace mmrl {
 
@@ -15,5 +22,8 @@ struct BaselineConfig {
 
 // Action (12, normalized) that steers the matcher at `m` towards `world_goal`.
 void baseline_action(const Matcher& m, const Vec3& world_goal, const BaselineConfig& config, float* action12);
+
+// The same as an evaluation controller; the env must have a target (Env::target), else it throws.
+EnvPolicy baseline_policy(const BaselineConfig& config = {});
 
 }  // namespace mmrl

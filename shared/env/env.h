@@ -2,9 +2,24 @@
 // RL environments over the matcher. One RL step: query = [c now, action t], search,
 // jump to the best frame, play `step_seconds` with the matcher's fast path.
 // Observation and action layouts are described by ObservationLayout (written into ONNX metadata).
+//
+// Layouts (every value in the character root's local frame: +Z forward, +X left, metres):
+//   action a (12, ActionLayout) = the trajectory part t of the 27-d query, in the database's
+//     normalized feature space (raw - feature_mean[d]) / feature_scale[d], d = 15..26:
+//       a[0..5]  = feature::kTrajPos: future root positions (x,z) at +20, +40, +60 frames
+//                  ordered x20, z20, x40, z40, x60, z60;
+//       a[6..11] = feature::kTrajDir: future root facing (x,z) at the same frames, same order.
+//     NaN/inf actions are rejected (not searched); other values are clamped to the
+//     database's normalized range (feature_min/max).
+//   observation s = {c, g} (plane task, PlaneEnv):
+//       s[0..14]  = c: normalized feature dims 0..14 of the frame now playing
+//                   (left/right foot position, left/right foot velocity, hip velocity; 3 each);
+//       s[15..16] = g: goal (x,z) in the root frame, metres * goal_obs_scale.
+//   Other tasks append their own slices; ObservationLayout::to_json is the reference.
 #include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shared/matcher/matcher.h"
@@ -25,6 +40,8 @@ struct StepInfo {
 struct ObservationLayout {
   struct Slice { std::string name; int begin, size; std::string description; };
   std::vector<Slice> slices;
+  // Numbers a consumer needs to rebuild the observation (e.g. goal_obs_scale); written as "params".
+  std::vector<std::pair<std::string, double>> params;
   int size() const { return slices.empty() ? 0 : slices.back().begin + slices.back().size; }
   std::string to_json() const;
 };
@@ -32,6 +49,8 @@ struct ObservationLayout {
 struct ActionLayout {  // the 12 trajectory dims of the feature, normalized
   static constexpr int kSize = 12;
   static std::string to_json();
+  // Same, plus the database's mean/scale/min/max of the 12 dims (to denormalize) and its id.
+  static std::string to_json(const Database& db);
 };
 
 // Interface shared by the plane and obstacle tasks, so VecEnv, trainer and wasm treat them alike.
@@ -46,15 +65,21 @@ class Env {
   virtual void observe(float* obs) const = 0;
 
   // Split step for batching: sanitize + build the query; then finish with the searched frame.
-  // Returns false (and fills info.action_invalid) when the action is rejected.
+  // Returns false (and fills info.action_invalid) when the action is rejected; the caller then
+  // does not search and calls end_step with a default SearchResult (frame -1).
   virtual bool begin_step(const float* action, float* query27, StepInfo& info) = 0;
   virtual void end_step(const SearchResult& result, StepInfo& info) = 0;
-  // Convenience: single-env step using the matcher's own index.
+  // Convenience: single-env step using search_index() (brute force when there is none).
   StepInfo step(const float* action);
 
   virtual Matcher& matcher() = 0;
   virtual const Matcher& matcher() const = 0;
   virtual std::string name() const = 0;
+
+  // Additive hooks with defaults, so every task need not implement them.
+  virtual const SearchIndex* search_index() const { return nullptr; }  // used by step()
+  virtual bool target(Vec3& /*world*/) const { return false; }        // world goal, if the task has one
+  virtual float step_seconds() const { return 0.2f; }                  // seconds played per RL step
 };
 
 }  // namespace mmrl

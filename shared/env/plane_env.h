@@ -1,7 +1,18 @@
 #pragma once
+// The plane target-location task of the paper: a bare plane with one target.
 #include "shared/env/env.h"
 
 namespace mmrl {
+
+// The env searches itself once per step, so the matcher never searches on its own
+// (search_interval is forced to 0). Default: fast path (root + frame index only);
+// the web demo sets matcher.full_pose = true to see the pose.
+inline MatcherConfig plane_env_default_matcher() {
+  MatcherConfig m;
+  m.search_interval = 0.0f;
+  m.full_pose = false;
+  return m;
+}
 
 struct PlaneEnvConfig {
   float step_seconds = 0.2f;
@@ -11,9 +22,15 @@ struct PlaneEnvConfig {
   float success_bonus = 10.0f;
   int max_steps = 200;             // timeout at t >= max_steps
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
+  MatcherConfig matcher = plane_env_default_matcher();
 };
 
 // Observation: [c (15, normalized feature of the frame playing), g (2: goal x,z in root frame * goal_obs_scale)].
+// Reward per step: exp(-|g|) (|g| = root ground distance to the goal after the step, metres);
+// + success_bonus and done when |g| < success_radius; done (timeout) when t >= max_steps.
+// A rejected (NaN/inf) action earns 0 and keeps playing the current frame for the step.
+// Reset: random searchable frame, root at the origin with a random heading, goal uniform in
+// the goal_area square centred on the start, at least goal_min_distance away.
 class PlaneEnv : public Env {
  public:
   PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig config = {});
@@ -25,6 +42,9 @@ class PlaneEnv : public Env {
   Matcher& matcher() override { return matcher_; }
   const Matcher& matcher() const override { return matcher_; }
   std::string name() const override { return "plane"; }
+  const SearchIndex* search_index() const override { return index_; }
+  bool target(Vec3& world) const override { world = goal_; return true; }
+  float step_seconds() const override { return config_.step_seconds; }
 
   void set_goal(const Vec3& world_goal) { goal_ = world_goal; }  // the page retargets on click
   const Vec3& goal() const { return goal_; }
@@ -34,9 +54,11 @@ class PlaneEnv : public Env {
 
  private:
   const Database* db_;
+  const SearchIndex* index_;
   PlaneEnvConfig config_;
   Matcher matcher_;
   ObservationLayout layout_;
+  std::vector<int> start_frames_;  // searchable frames: reset picks one
   Vec3 goal_ = Vec3::Zero();
   int t_ = 0;
 };
