@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "shared/db/features.h"
+#include "shared/env/action_codec.h"
 #include "shared/env/springs.h"
 
 namespace mmrl {
@@ -48,10 +49,7 @@ void baseline_action(const Matcher& m, const Vec3& world_goal, const BaselineCon
     raw[6 + 2 * i] = dir.x();
     raw[6 + 2 * i + 1] = dir.z();
   }
-  for (int i = 0; i < ActionLayout::kSize; ++i) {
-    const int d = feature::kTrajectoryBegin + i;
-    action12[i] = (raw[i] - db.feature_mean[d]) / db.feature_scale[d];
-  }
+  encode_action(db, raw, action12);
 }
 
 EnvPolicy baseline_policy(const BaselineConfig& config) {
