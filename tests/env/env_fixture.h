@@ -1,0 +1,18 @@
+#pragma once
+// One small default database (3 minutes, synthesized) and its index, shared by the env tests.
+#include "shared/db/database_sources.h"
+#include "shared/search/search.h"
+
+namespace mmrl::test {
+
+inline const Database& env_database() {
+  static const Database db = build_default_database(7, 3.0f, true);
+  return db;
+}
+
+inline const SearchIndex& env_index() {
+  static const SearchIndex index(env_database());
+  return index;
+}
+
+}  // namespace mmrl::test
