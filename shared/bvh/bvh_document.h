@@ -8,7 +8,10 @@
 
 namespace mmrl {
 
-enum class BvhChannel { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+// Scale channels (some exporters write 9 per joint) are parsed and kept, and ignored by the importer.
+enum class BvhChannel { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation, Xscale, Yscale, Zscale };
+
+const char* bvh_channel_name(BvhChannel c);
 
 struct BvhJoint {
   std::string name;                  // End Sites are named "<parent>_End"

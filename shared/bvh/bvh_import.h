@@ -23,7 +23,7 @@ struct ImportReport {
   double scale = 1.0;
   UpAxis up = UpAxis::Y;
   int frames_in = 0, frames_out = 0;
-  int dropped_reference = 0, dropped_broken = 0;
+  int dropped_reference = 0, dropped_broken = 0;  // broken = all-zero / frozen frames cut from the ends
   std::vector<std::string> warnings;
 };
 
@@ -34,6 +34,9 @@ struct ImportedClip {
   ImportReport report;
 };
 
+// Order: broken/reference frames are cut at the file's rate (all-zero frames inside the clip are
+// interpolated and listed in warnings), then units and axes are converted, then the clip is resampled.
+// target_fps = 0 keeps the file's rate. Throws BvhError / std::invalid_argument with the clip name.
 ImportedClip import_bvh(const BvhDocument& doc, const std::string& name, const ImportOptions& options = {});
 ImportedClip import_bvh_file(const std::string& path, const ImportOptions& options = {});
 
@@ -42,5 +45,8 @@ ImportedClip import_bvh_file(const std::string& path, const ImportOptions& optio
 Clip mirror_clip(const Skeleton& skeleton, const Clip& clip);
 // Index of each joint's mirror partner (itself when unpaired).
 std::vector<int> mirror_map(const Skeleton& skeleton);
+// How far the rest skeleton is from left/right symmetric: largest |reflect(offset[partner]) - offset| (skeleton
+// units); infinity when partners hang off non-partner parents. Mirroring assumes ~0; callers warn otherwise.
+float mirror_asymmetry(const Skeleton& skeleton);
 
 }  // namespace mmrl

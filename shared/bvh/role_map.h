@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "shared/anim/skeleton.h"
 
@@ -20,5 +21,10 @@ struct RoleMap {
 RoleMap find_roles(const Skeleton& skeleton);
 // Same, but roles named in the JSON object {"hips": "pelvis", "left_foot": "lfoot", ...} override.
 RoleMap find_roles(const Skeleton& skeleton, const std::string& override_json);
+// Non-throwing variant for callers that can live with missing roles (check complete()/missing());
+// a malformed override or an unknown role / joint name still throws.
+RoleMap match_roles(const Skeleton& skeleton, const std::string& override_json = std::string());
+// JSON keys of the roles, in RoleMap order: hips, spine, head, left_upper_leg, ..., right_toe.
+std::vector<std::string> role_names();
 
 }  // namespace mmrl
