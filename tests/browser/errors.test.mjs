@@ -1,0 +1,43 @@
+// Missing or corrupt files show a readable error panel over a drawn scene, never a blank canvas.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, canvasVariance, screenshot } from './helpers.mjs';
+
+let env;
+before(async () => {
+  env = await launch({ routes: {
+    '/test/corrupt.onnx': Buffer.from('this is not an onnx model'.repeat(10)),
+    '/test/corrupt.mmrldb': Buffer.from('MMRL?'.repeat(40)),
+    '/test/broken/mmrl.mjs': 'export default async function () { throw new Error("instantiate failed"); }',
+  } });
+});
+after(async () => { await env?.close(); });
+
+async function errorPanel(page) {
+  await page.waitForSelector('#errors:not([hidden]) .error', { timeout: 30000 });
+  return page.textContent('#errors');
+}
+
+const cases = [
+  ['policy=missing.onnx', /missing\.onnx.*(404|could not)/s, true],
+  ['policy=test/corrupt.onnx', /corrupt\.onnx.*not a valid ONNX/s, true],
+  ['db=test/corrupt.mmrldb', /corrupt\.mmrldb/, false],
+  ['wasm=nowhere/mmrl.mjs', /WebAssembly core/, false],
+  ['wasm=test/broken/mmrl.mjs', /failed to start.*instantiate failed/s, false],
+];
+for (const [query, pattern, keepsRunning] of cases) {
+  test(`?${query} shows a readable error`, async () => {
+    const { page } = await openPage(env, query);
+    const text = await errorPanel(page);
+    assert.match(text, pattern);
+    await page.waitForTimeout(300);
+    assert.ok(await canvasVariance(page) > 20, 'the scene is still drawn behind the error');
+    if (keepsRunning) {
+      // A bad policy is not fatal: the page runs with the baseline controller.
+      await page.waitForFunction(() => window.__mmrl.ready, null, { timeout: 30000 });
+      assert.equal(await page.evaluate(() => window.__mmrl.controller), 'baseline');
+    }
+    if (query.startsWith('policy=missing')) await screenshot(page, 'error-missing-policy');
+    await page.close();
+  });
+}

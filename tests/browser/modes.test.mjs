@@ -1,0 +1,58 @@
+// Obstacle and crowd modes: long simulated runs stay finite; screenshots of each mode.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, waitReady, screenshot } from './helpers.mjs';
+
+let env;
+before(async () => { env = await launch(); });
+after(async () => { await env?.close(); });
+
+// Simulates `seconds` in 1 s pieces and checks every joint of every character after each.
+async function runFinite(page, seconds) {
+  for (let s = 0; s < seconds; s++) {
+    const bad = await page.evaluate(async () => {
+      await window.__mmrl.simulate(1);
+      return window.__mmrl.allJoints().filter((v) => !Number.isFinite(v)).length;
+    });
+    assert.equal(bad, 0, `non-finite joint values after ${s + 1} s`);
+  }
+}
+
+test('obstacle mode runs 60 s simulated with no NaN in any joint', async (t) => {
+  const { page, problems } = await openPage(env);
+  await waitReady(page);
+  if (!(await page.evaluate(() => window.__mmrl.obstaclesAvailable()))) {
+    t.skip('this wasm build has no obstacle task yet (Character(..., "obstacles", ...) throws)');
+    await page.close(); return;
+  }
+  await page.evaluate(() => { window.__mmrl.setPaused(true); window.__mmrl.setMode('obstacles'); window.__mmrl.setLevel(3); });
+  assert.equal(await page.evaluate(() => window.__mmrl.mode), 'obstacles');
+  await runFinite(page, 60);
+  const counts = await page.evaluate(() => window.__mmrl.counts());
+  t.diagnostic(`episodes ended in 60 s: ${JSON.stringify(counts)}`);
+  await page.evaluate(() => window.__mmrl.setPaused(false));
+  await page.waitForTimeout(800);
+  await screenshot(page, 'obstacles');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('crowd mode: 50 characters with their own targets stay finite and spread out', async (t) => {
+  const { page, problems } = await openPage(env);
+  await waitReady(page);
+  await page.evaluate(() => { window.__mmrl.setPaused(true); window.__mmrl.setMode('crowd'); });
+  assert.equal(await page.evaluate(() => window.__mmrl.stats().agents), 50);
+  await runFinite(page, 10);
+  const roots = await page.evaluate(() => {
+    const j = window.__mmrl.allJoints(), n = window.__mmrl.stats().agents, per = j.length / n;
+    return Array.from({ length: n }, (_, i) => [j[i * per], j[i * per + 2]]);
+  });
+  const xs = roots.map((r) => r[0]), zs = roots.map((r) => r[1]);
+  assert.ok(Math.max(...xs) - Math.min(...xs) > 2 && Math.max(...zs) - Math.min(...zs) > 2, 'the crowd walks apart');
+  await page.evaluate(() => window.__mmrl.setPaused(false));
+  await page.waitForTimeout(800);
+  t.diagnostic(`crowd: ${JSON.stringify(await page.evaluate(() => window.__mmrl.stats()))}`);
+  await screenshot(page, 'crowd');
+  assert.deepEqual(problems, []);
+  await page.close();
+});

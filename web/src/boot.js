@@ -1,0 +1,43 @@
+// Loading the core (wasm, or the JS mock with ?mock=1) and the motion database, with readable errors.
+// Default database: synthesized in the page from these settings, unless a .mmrldb file is shipped.
+export const DEFAULT_DATABASE = { seed: 1, minutes: 4, mirror: true };
+
+export async function loadCore(params, base) {
+  if (params.get('mock') === '1') {
+    const { default: createMockMmrl } = await import('./mock_mmrl.js');
+    return createMockMmrl();
+  }
+  const url = new URL(params.get('wasm') || 'wasm/mmrl.mjs', base);
+  let createMmrl;
+  try {
+    ({ default: createMmrl } = await import(/* @vite-ignore */ url.href));
+  } catch (e) {
+    throw new Error(`the WebAssembly core ${url.pathname} could not be loaded (${e.message})`);
+  }
+  try {
+    // locateFile: the .wasm next to the .mjs, wherever the page is served from.
+    return await createMmrl({ locateFile: (f) => new URL(f, url).href });
+  } catch (e) {
+    throw new Error(`the WebAssembly core failed to start (${String(e.message || e)})`);
+  }
+}
+
+export async function loadDatabase(M, url, base) {
+  if (url) {
+    let bytes;
+    try {
+      const res = await fetch(new URL(url, base));
+      if (!res.ok) throw new Error(`HTTP ${res.status}`);
+      bytes = new Uint8Array(await res.arrayBuffer());
+    } catch (e) {
+      throw new Error(`the motion database ${url} could not be downloaded (${e.message})`);
+    }
+    try {
+      return { db: M.Database.fromBytes(bytes), source: url };
+    } catch (e) {
+      throw new Error(`the motion database ${url} is not valid (${String(e.message || e)})`);
+    }
+  }
+  const { seed, minutes, mirror } = DEFAULT_DATABASE;
+  return { db: M.Database.synthesize(seed, minutes, mirror), source: `synthesized(${seed}, ${minutes} min${mirror ? ', mirrored' : ''})` };
+}

@@ -1,0 +1,140 @@
+// The simulation behind the page, free of three.js: characters (wasm), the controller that writes
+// their trajectory queries (RL policy or baseline), and the time stepping. The policy runs only at
+// the RL step rate; rendering frames only advance the matcher.
+export const STEP_SECONDS = 0.2;  // the env's RL step (shared/env/plane_env.h)
+
+const xyz = (p) => (p && p.length !== undefined ? [p[0], p[1], p[2]] : [p.x, p.y, p.z]);
+
+function mulberry32(seed) {  // small seeded RNG for crowd targets
+  let a = seed >>> 0;
+  return () => { a = (a + 0x6d2b79f5) >>> 0; let t = a; t = Math.imul(t ^ (t >>> 15), t | 1); t ^= t + Math.imul(t ^ (t >>> 7), t | 61); return ((t ^ (t >>> 14)) >>> 0) / 4294967296; };
+}
+
+export class World {
+  // policies: { plane: Policy|null, obstacles: Policy|null }
+  constructor(M, db, index, policies, { seed = 1, crowdSize = 50 } = {}) {
+    this.M = M; this.db = db; this.index = index; this.policies = policies;
+    this.seed = seed; this.crowdSize = crowdSize; this.rng = mulberry32(seed);
+    this.mode = 'plane'; this.controller = policies.plane ? 'rl' : 'baseline';
+    this.level = 0; this.agents = []; this.simTime = 0; this.nextStep = 0;
+    this.searchMicros = 0; this.policyMs = 0; this.episode = 0;
+    this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
+    this.counts = { collision: 0, success: 0, timeout: 0 };
+    this.obstaclesAvailable = this._probe('obstacles');
+    this.setMode('plane');
+  }
+
+  _probe(task) {
+    try { const ch = new this.M.Character(this.db, this.index, task, 1); ch.delete(); return true; } catch { return false; }
+  }
+
+  _envOf(mode) { return mode === 'obstacles' ? 'obstacles' : 'plane'; }
+  policy() { return this.controller === 'rl' ? this.policies[this._envOf(this.mode)] || null : null; }
+
+  setMode(mode) {
+    if (!['plane', 'obstacles', 'crowd'].includes(mode)) throw new Error(`unknown mode '${mode}'`);
+    if (mode === 'obstacles' && !this.obstaclesAvailable) throw new Error('the obstacle task is not in this wasm build yet');
+    for (const a of this.agents) a.ch.delete();
+    this.agents = [];
+    this.mode = mode;
+    const n = mode === 'crowd' ? this.crowdSize : 1;
+    for (let i = 0; i < n; i++) {
+      const ch = new this.M.Character(this.db, this.index, this._envOf(mode), this.seed + i);
+      ch.reset(this.seed + i);
+      const agent = { ch, action: new Float32Array(12), traj: new Float32Array(12), target: [0, 0], frame: 0, rejected: false };
+      this.agents.push(agent);
+      if (mode === 'crowd') {
+        // Spread the crowd out: each starts on its own reset pose, targets are drawn around the origin.
+        this._retargetCrowd(agent, 12);
+      } else if (mode === 'plane') {
+        const r = xyz(ch.rootPosition());
+        this.setTarget(r[0] + 0.5, r[2] + 4);
+      }
+    }
+    if (mode === 'obstacles') this.applyLevel();
+    this.nextStep = this.simTime;  // act at once: the new characters have no query yet
+  }
+
+  setController(c) {
+    if (c !== 'rl' && c !== 'baseline') throw new Error(`unknown controller '${c}'`);
+    if (c === 'rl' && !this.policies[this._envOf(this.mode)]) throw new Error(`no RL policy loaded for the ${this._envOf(this.mode)} task`);
+    this.controller = c;
+  }
+
+  setLevel(level) { this.level = level; this.applyLevel(); }
+  applyLevel() { for (const a of this.agents) if (a.ch.setLevel) a.ch.setLevel(this.level); }
+
+  setTarget(x, z) {
+    if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('target must be finite');
+    const a = this.agents[0];
+    a.ch.setGoal(x, z);
+    a.target = [x, z];
+    // Retarget at once: the next RL step is now, not at the end of the current 0.2 s.
+    this.nextStep = this.simTime;
+  }
+
+  _retargetCrowd(agent, radius) {
+    const r = xyz(agent.ch.rootPosition());
+    const ang = this.rng() * Math.PI * 2, d = 2 + this.rng() * radius;
+    let x = r[0] + Math.cos(ang) * d, z = r[2] + Math.sin(ang) * d;
+    // Keep the crowd near the origin so it stays on screen.
+    if (Math.hypot(x, z) > 14) { x *= 0.4; z *= 0.4; }
+    agent.ch.setGoal(x, z);
+    agent.target = [x, z];
+  }
+
+  // Advances simulated time by `dt` seconds, acting at every RL step boundary on the way.
+  async advance(dt) {
+    let remaining = dt;
+    while (remaining > 1e-9) {
+      if (this.simTime >= this.nextStep - 1e-9) { await this._rlStep(); this.nextStep = this.simTime + STEP_SECONDS; }
+      const h = Math.min(remaining, this.nextStep - this.simTime);
+      for (const a of this.agents) a.ch.advance(h);
+      this.simTime += h; remaining -= h;
+    }
+  }
+
+  async _rlStep() {
+    const policy = this.policy();
+    const n = this.agents.length;
+    let actions = null;
+    if (policy) {
+      const size = policy.obsSize, batch = new Float32Array(n * size);
+      this.agents.forEach((a, i) => batch.set(a.ch.observe().subarray(0, size), i * size));
+      actions = await policy.run(batch, n);  // one batched call for the whole crowd
+      this.policyMs = policy.lastMs;
+    }
+    let us = 0;
+    this.agents.forEach((a, i) => {
+      a.action = actions ? Float32Array.from(actions.subarray(i * 12, i * 12 + 12)) : Float32Array.from(a.ch.baselineAction());
+      const r = a.ch.act(a.action);
+      a.frame = r.frame; a.rejected = r.rejected;
+      us += a.ch.lastSearchMicros();
+      a.traj = Float32Array.from(a.ch.trajectoryWorld(a.action));
+      this._afterStep(a);
+    });
+    this.searchMicros = us / n;
+  }
+
+  _afterStep(a) {
+    const s = a.ch.status();
+    if (this.mode === 'obstacles') {
+      if (s.collision || s.success || s.timeout) {
+        const ev = s.collision ? 'collision' : s.success ? 'success' : 'timeout';
+        this.events.push(ev); this.counts[ev]++;
+        this.episode++;
+        a.ch.reset(this.seed + 1000 + this.episode);
+        this.applyLevel();
+        const g = a.ch.goal ? xyz(a.ch.goal()) : null;
+        if (g) a.target = [g[0], g[2]];
+      }
+    } else if (this.mode === 'crowd') {
+      if (a.ch.goalDistance() < 0.5) this._retargetCrowd(a, 10);
+    }
+  }
+
+  rootPosition(i = 0) { return xyz(this.agents[i].ch.rootPosition()); }
+  obstacles() { return this.mode === 'obstacles' ? Float32Array.from(this.agents[0].ch.obstacles()) : new Float32Array(0); }
+
+  dispose() { for (const a of this.agents) a.ch.delete(); this.agents = []; }
+}
