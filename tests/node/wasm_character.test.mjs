@@ -1,0 +1,98 @@
+// The Character the page animates: plane task, observation layout, baseline reaching the goal,
+// views of the pose.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { loadMmrl } from './mmrl_module.mjs';
+
+const M = await loadMmrl();
+const db = M.Database.synthesize(11, 1, true);
+const index = new M.SearchIndex(db);
+
+test('observation matches its layout and sees the goal', () => {
+  const ch = new M.Character(db, index, 'plane', 5);
+  const layout = JSON.parse(ch.observationLayout());
+  const slices = layout.slices ?? layout;
+  const last = slices[slices.length - 1];
+  assert.equal(ch.observationSize(), last.begin + last.size);
+  const obs = ch.observe();
+  assert.ok(obs instanceof Float32Array);
+  assert.equal(obs.length, ch.observationSize());
+  assert.ok(obs.every(Number.isFinite));
+  const before = Array.from(ch.observe());
+  const root = ch.rootPosition();
+  ch.setGoal(root[0] + 3, root[2] - 2);
+  assert.notDeepEqual(Array.from(ch.observe()), before, 'moving the goal changes the observation');
+  assert.ok(Math.abs(ch.goalDistance() - Math.hypot(3, 2)) < 1e-4);
+  ch.delete();
+});
+
+test('the baseline controller walks the character to a goal', () => {
+  const ch = new M.Character(db, index, 'plane', 9);
+  const root = ch.rootPosition();
+  ch.setGoal(root[0] + 2.5, root[2] + 1.5);
+  const start = ch.goalDistance();
+  let steps = 0;
+  while (!ch.status().success && steps < 150) {
+    const r = ch.act(ch.baselineAction());
+    assert.equal(r.rejected, false);
+    assert.ok(r.frame >= 0 && r.frame < db.frames());
+    for (let k = 0; k < 12; ++k) ch.advance(1 / 60);  // 0.2 s of render frames per decision
+    ++steps;
+  }
+  assert.ok(ch.status().success, `not reached: ${ch.goalDistance().toFixed(2)} m left of ${start.toFixed(2)} m after ${steps} steps`);
+  assert.equal(ch.status().steps, steps);
+  assert.ok(ch.lastSearchMicros() > 0);
+  ch.delete();
+});
+
+test('pose views have one entry per joint and follow the root', () => {
+  const ch = new M.Character(db, index, 'plane', 2);
+  const J = db.joints();
+  assert.equal(db.jointNames()[0], 'root');
+  assert.equal(db.jointParents()[0], -1);
+  const p = ch.positions(), r = ch.rotations();
+  assert.equal(p.length, J * 3);
+  assert.equal(r.length, J * 4);
+  assert.ok(p.every(Number.isFinite) && r.every(Number.isFinite));
+  const root = ch.rootPosition();
+  assert.ok(Math.hypot(p[0] - root[0], p[1] - root[1], p[2] - root[2]) < 1e-5, 'joint 0 is the root');
+  for (let j = 0; j < J; ++j) {
+    const n = Math.hypot(r[4 * j], r[4 * j + 1], r[4 * j + 2], r[4 * j + 3]);
+    assert.ok(Math.abs(n - 1) < 1e-3, `joint ${j} rotation is a unit quaternion`);
+  }
+  assert.ok(p[4] > 0.5, 'hips above the ground');
+  ch.delete();
+});
+
+test('a NaN action is rejected and the frame keeps playing', () => {
+  const ch = new M.Character(db, index, 'plane', 3);
+  const f = ch.frame();
+  const r = ch.act(new Float32Array(12).fill(NaN));
+  assert.equal(r.rejected, true);
+  assert.equal(ch.frame(), f);
+  ch.advance(0.1);
+  assert.ok(ch.frame() !== f || ch.speed() === 0);
+  ch.delete();
+});
+
+test('the overlay trajectory of the baseline action leads towards the goal', () => {
+  const ch = new M.Character(db, index, 'plane', 4);
+  const root = ch.rootPosition();
+  const goal = [root[0] - 3, root[2] + 0.5];
+  ch.setGoal(goal[0], goal[1]);
+  const t = ch.trajectoryWorld(ch.baselineAction());
+  assert.equal(t.length, 12);
+  const d0 = Math.hypot(goal[0] - root[0], goal[1] - root[2]);
+  const d3 = Math.hypot(goal[0] - t[4], goal[1] - t[5]);
+  assert.ok(d3 < d0, `the +60 frame point (${d3.toFixed(2)} m) is closer to the goal than the root (${d0.toFixed(2)} m)`);
+  ch.delete();
+});
+
+test('reset with the same seed restarts the same episode', () => {
+  const a = new M.Character(db, index, 'plane', 21), b = new M.Character(db, index, 'plane', 21);
+  a.act(a.baselineAction()); a.advance(0.5);
+  a.reset(21);
+  assert.equal(a.frame(), b.frame());
+  assert.deepEqual(Array.from(a.observe()), Array.from(b.observe()));
+  a.delete(); b.delete();
+});

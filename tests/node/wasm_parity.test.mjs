@@ -1,0 +1,76 @@
+// The wasm build against the native one, on the fixture `mmrl fixture` writes
+// (build/fixtures/core.json + core.mmrldb): same database from the synthesizer and from the
+// bytes, same features, same search results, same matcher run, within 1e-5.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { loadMmrl, coreFixture, maxError } from './mmrl_module.mjs';
+
+const TOL = 1e-5;
+const M = await loadMmrl();
+const fx = coreFixture();
+
+function checkDatabase(db, label) {
+  assert.equal(db.frames(), fx.frames, `${label}: frames`);
+  assert.equal(db.joints(), fx.joints, `${label}: joints`);
+  assert.deepEqual(db.jointNames(), fx.joint_names, `${label}: joint names`);
+  assert.ok(maxError(db.featureMean(), fx.feature_mean) <= TOL, `${label}: feature mean`);
+  assert.ok(maxError(db.featureScale(), fx.feature_scale) <= TOL, `${label}: feature scale`);
+  let worst = 0;
+  fx.feature_frames.forEach((f, i) => { worst = Math.max(worst, maxError(db.feature(f), fx.features[i])); });
+  assert.ok(worst <= TOL, `${label}: features differ by ${worst}`);
+}
+
+function checkSearch(db) {
+  const index = new M.SearchIndex(db);
+  const flat = new Float32Array(fx.queries.flat());
+  const batch = index.searchBatch(flat);
+  fx.queries.forEach((q, i) => {
+    const a = index.search(q), b = M.searchBruteForce(db, q);
+    for (const [got, want, what] of [[a, fx.index_results[i], 'index'], [b, fx.brute_results[i], 'brute force'],
+                                     [{ frame: batch.frames[i], cost: batch.costs[i] }, fx.index_results[i], 'batch']]) {
+      assert.ok(Math.abs(got.cost - want.cost) <= TOL * Math.max(1, want.cost), `query ${i} ${what}: cost ${got.cost} vs ${want.cost}`);
+      // Equal frames unless another frame ties within the tolerance.
+      if (got.frame !== want.frame) {
+        const other = M.searchBruteForce(db, q);
+        assert.ok(Math.abs(other.cost - want.cost) <= TOL, `query ${i} ${what}: frame ${got.frame} vs ${want.frame}`);
+      }
+    }
+  });
+  return index;
+}
+
+test('the database from the native bytes equals the native one', () => {
+  const db = M.Database.fromBytes(fx.dbBytes);
+  assert.equal(db.id(), fx.db_id);
+  checkDatabase(db, 'fromBytes');
+  assert.deepEqual(db.bytes(), fx.dbBytes, 'serializing again gives the same bytes');
+  checkSearch(db).delete();
+  db.delete();
+});
+
+test('Database.synthesize with the fixture seed rebuilds the native database (deterministic across compilers)', () => {
+  const db = M.Database.synthesize(fx.seed, fx.minutes, fx.mirror);
+  checkDatabase(db, 'synthesize');
+  assert.equal(db.id(), fx.db_id, 'content hash');
+  checkSearch(db).delete();
+  db.delete();
+});
+
+test('a matcher run follows the native root path', () => {
+  const db = M.Database.fromBytes(fx.dbBytes);
+  const index = new M.SearchIndex(db);
+  const run = fx.matcher;
+  const m = new M.Matcher(index, true);
+  m.reset(run.start_frame, ...run.start_position, run.start_yaw);
+  run.trajectories.forEach((t, s) => {
+    assert.equal(m.searchAndTransition(t).frame, run.searched_frames[s], `step ${s}: searched frame`);
+    for (let k = 0; k < run.advances_per_step; ++k) m.advance(run.dt);
+    assert.equal(m.frame(), run.frames[s], `step ${s}: frame`);
+    const e = maxError(m.rootPosition(), run.root_positions[s]);
+    assert.ok(e <= TOL, `step ${s}: root position off by ${e}`);
+    assert.ok(maxError([m.rootYaw()], [run.root_yaws[s]]) <= TOL, `step ${s}: yaw`);
+    const hips = m.positions().slice(3, 6);
+    assert.ok(maxError(hips, run.hip_positions[s]) <= TOL, `step ${s}: hips`);
+  });
+  m.delete(); index.delete(); db.delete();
+});

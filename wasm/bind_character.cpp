@@ -1,0 +1,155 @@
+// JS class Character (see wasm/API.md): matcher + task env for the page.
+#include <memory>
+#include <stdexcept>
+
+#include <emscripten/bind.h>
+
+#include "wasm/character.h"
+#include "wasm/handles.h"
+#include "wasm/js_arrays.h"
+#include "wasm/js_error.h"
+
+namespace mmrl::wasm {
+namespace {
+
+struct CharacterHandle {
+  std::shared_ptr<Character> ch;
+};
+
+CharacterHandle make(const DatabaseHandle& db, const IndexHandle& index, const std::string& mode, double seed) {
+  return guard([&] {
+    if (!db.db || !index.index) throw std::runtime_error("Character: database or index is empty");
+    if (index.db != db.db) throw std::invalid_argument("Character: the index was built on another database");
+    return CharacterHandle{std::make_shared<Character>(db.db, index.index, mode, seed_from_js(seed))};
+  });
+}
+
+Character& get(const CharacterHandle& h) {
+  if (!h.ch) throw std::runtime_error("character is empty");
+  return *h.ch;
+}
+
+void reset(const CharacterHandle& h, double seed) { guard([&] { get(h).reset(seed_from_js(seed)); }); }
+void set_goal(const CharacterHandle& h, float x, float z) { guard([&] { get(h).set_goal(x, z); }); }
+int observation_size(const CharacterHandle& h) { return guard([&] { return get(h).observation_layout().size(); }); }
+std::string observation_layout(const CharacterHandle& h) {
+  return guard([&] { return get(h).observation_layout().to_json(); });
+}
+val observe(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& o = get(h).observe();
+    return view_of(o.data(), o.size());
+  });
+}
+
+val act(const CharacterHandle& h, const val& action) {
+  return guard([&] {
+    const std::vector<float> a = floats_from_js(action, ActionLayout::kSize, "action");
+    const Character::ActResult r = get(h).act(a.data());
+    val out = val::object();
+    out.set("frame", r.frame);
+    out.set("cost", r.cost);
+    out.set("rejected", r.rejected);
+    return out;
+  });
+}
+
+val baseline_action(const CharacterHandle& h) {
+  return guard([&] {
+    float a[ActionLayout::kSize];
+    get(h).baseline_action(a);
+    return float32_copy(a, ActionLayout::kSize);
+  });
+}
+
+void advance(const CharacterHandle& h, float dt) { guard([&] { get(h).advance(dt); }); }
+
+val positions(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& p = get(h).matcher().world_positions();
+    return view_of(p.empty() ? nullptr : p[0].data(), p.size() * 3);
+  });
+}
+val rotations(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& r = get(h).matcher().world_rotations();
+    return view_of(r.empty() ? nullptr : r[0].coeffs().data(), r.size() * 4);
+  });
+}
+val root_position(const CharacterHandle& h) {
+  return guard([&] { return float32_copy(get(h).matcher().root_position().data(), 3); });
+}
+float root_yaw(const CharacterHandle& h) { return guard([&] { return get(h).matcher().root_yaw(); }); }
+int frame(const CharacterHandle& h) { return guard([&] { return get(h).matcher().frame(); }); }
+float speed(const CharacterHandle& h) { return guard([&] { return get(h).speed(); }); }
+float goal_distance(const CharacterHandle& h) { return guard([&] { return get(h).goal_distance(); }); }
+val goal(const CharacterHandle& h) {
+  return guard([&] {
+    const Vec3 g = get(h).goal();
+    const float xz[2] = {g.x(), g.z()};
+    return float32_copy(xz, 2);
+  });
+}
+
+val trajectory_world(const CharacterHandle& h, const val& action) {
+  return guard([&] {
+    const std::vector<float> a = floats_from_js(action, ActionLayout::kSize, "action");
+    float out[12];
+    get(h).trajectory_world(a.data(), out);
+    return float32_copy(out, 12);
+  });
+}
+
+val status(const CharacterHandle& h) {
+  return guard([&] {
+    const Character::Status s = get(h).status();
+    val out = val::object();
+    out.set("success", s.success);
+    out.set("collision", s.collision);
+    out.set("timeout", s.timeout);
+    out.set("steps", s.steps);
+    return out;
+  });
+}
+
+val obstacles(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& o = get(h).obstacles();
+    return view_of(o.data(), o.size());
+  });
+}
+void set_level(const CharacterHandle& h, int level) { guard([&] { get(h).set_level(level); }); }
+double last_search_micros(const CharacterHandle& h) { return guard([&] { return get(h).last_search_micros(); }); }
+std::string mode(const CharacterHandle& h) { return guard([&] { return get(h).mode(); }); }
+
+}  // namespace
+}  // namespace mmrl::wasm
+
+EMSCRIPTEN_BINDINGS(mmrl_character) {
+  using namespace emscripten;
+  using namespace mmrl::wasm;
+  class_<CharacterHandle>("Character")
+      .constructor(&make)
+      .function("reset", &reset)
+      .function("setGoal", &set_goal)
+      .function("observationSize", &observation_size)
+      .function("observationLayout", &observation_layout)
+      .function("observe", &observe)
+      .function("act", &act)
+      .function("baselineAction", &baseline_action)
+      .function("advance", &advance)
+      .function("positions", &positions)
+      .function("rotations", &rotations)
+      .function("rootPosition", &root_position)
+      .function("rootYaw", &root_yaw)
+      .function("frame", &frame)
+      .function("speed", &speed)
+      .function("goalDistance", &goal_distance)
+      .function("goal", &goal)
+      .function("trajectoryWorld", &trajectory_world)
+      .function("status", &status)
+      .function("obstacles", &obstacles)
+      .function("setLevel", &set_level)
+      .function("lastSearchMicros", &last_search_micros)
+      .function("mode", &mode);
+}

@@ -1,0 +1,68 @@
+#pragma once
+// What the page animates: the task env (plane or obstacles) with a full-pose matcher.
+// The page drives it per render frame rather than per RL step: act() sanitizes the
+// action and searches (as the env's begin_step does), advance(dt) plays; the env's
+// own observe() gives the policy its input, so observations match training exactly.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "shared/env/baseline.h"
+#include "shared/env/env.h"
+#include "shared/env/plane_env.h"
+
+namespace mmrl {
+
+class Character {
+ public:
+  struct ActResult {
+    int frame = -1;
+    float cost = 0.0f;
+    bool rejected = false;  // NaN/inf action: not searched
+  };
+  struct Status {
+    bool success = false, collision = false, timeout = false;
+    int steps = 0;
+  };
+
+  Character(std::shared_ptr<const Database> db, std::shared_ptr<const SearchIndex> index, const std::string& mode,
+            uint64_t seed);
+
+  void reset(uint64_t seed);
+  void set_goal(float x, float z);
+  const ObservationLayout& observation_layout() const { return env_->observation_layout(); }
+  const std::vector<float>& observe();
+
+  ActResult act(const float* action12);
+  void baseline_action(float* out12) const;
+  void advance(float dt);
+  // 3 future ground points (x,z) then 3 facing directions (x,z), in world, for an action.
+  void trajectory_world(const float* action12, float* out12) const;
+
+  const Matcher& matcher() const { return env_->matcher(); }
+  float speed() const;          // m/s, root speed of the frame playing
+  float goal_distance() const;  // m, on the ground
+  Vec3 goal() const { return goal_; }
+  Status status() const;
+  const std::vector<float>& obstacles() const { return obstacles_; }  // n*3: x, z, radius
+  void set_level(int level);
+  double last_search_micros() const { return last_search_us_; }
+  const std::string& mode() const { return mode_; }
+
+ private:
+  std::shared_ptr<const Database> db_;
+  std::shared_ptr<const SearchIndex> index_;
+  std::string mode_;
+  std::unique_ptr<Env> env_;
+  PlaneEnv* plane_ = nullptr;
+  Vec3 goal_ = Vec3::Zero();
+  std::vector<float> obs_;
+  std::vector<float> obstacles_;
+  int steps_ = 0;
+  double last_search_us_ = 0.0;
+  BaselineConfig baseline_;
+};
+
+}  // namespace mmrl
