@@ -58,6 +58,7 @@ struct DatabaseBuildOptions {
   bool mirror = true;  // add left/right mirrored copies of every clip
   std::array<float, 7> block_weights{1, 1, 1, 1, 1, 1, 1};
   float root_smoothing_seconds = 0.25f;  // Gaussian smoothing of the projected root
+  float facing_smoothing_seconds = 0.5f; // Gaussian smoothing of the facing (removes the pelvis' stride sway)
   float contact_height = 0.08f;          // m above the lowest foot height
   float contact_speed = 0.25f;           // m/s
 };
