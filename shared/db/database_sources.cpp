@@ -67,7 +67,11 @@ Database build_default_database(uint64_t seed, double minutes, bool mirror) {
   so.minutes = minutes;
   Motion motion;
   RoleMap roles;
-  for (SynthClip& c : synthesize_locomotion(so)) add_clip(motion, roles, import_bvh(c.bvh, c.name), c.name);
+  for (SynthClip& c : synthesize_locomotion(so)) {
+    ImportOptions io;
+    io.scale = 1.0 / kSynthBvhScale;  // known units: no need to infer them
+    add_clip(motion, roles, import_bvh(c.bvh, c.name, io), c.name);
+  }
   DatabaseBuildOptions options;
   options.mirror = mirror;
   return build_database(motion, roles, options);
