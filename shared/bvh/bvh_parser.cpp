@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -96,7 +97,23 @@ class Lexer {
   }
 
   [[noreturn]] void fail(int line, const std::string& expected, const Token& found) const {
-    fail(line, expected, found.eof() ? std::string("end of file") : "'" + std::string(found.text) + "'");
+    fail(line, expected, found.eof() ? std::string("end of file") : "'" + printable(found.text) + "'");
+  }
+  // Binary junk or a whole data line must not flood the message.
+  static std::string printable(std::string_view s) {
+    std::string out;
+    for (size_t i = 0; i < s.size() && i < 40; ++i) {
+      unsigned char c = static_cast<unsigned char>(s[i]);
+      if (c >= 32 && c < 127) {
+        out += static_cast<char>(c);
+      } else {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02X", c);
+        out += buf;
+      }
+    }
+    if (s.size() > 40) out += "...";
+    return out;
   }
   [[noreturn]] void fail(int line, const std::string& expected, const std::string& found) const {
     std::ostringstream os;

@@ -11,10 +11,11 @@ namespace mmrl {
 namespace {
 
 // A reference pose differs from the next frame by far more than the motion moves between frames.
-// On CMU (cgspeed) T-poses the jump is 0.19-0.32 and >= 7x the steady step; ordinary first frames
-// (cmu16, 30 fps runs) stay below 0.1 and 2.5x.
-constexpr float kReferenceMinJump = 0.15f;  // pose_distance at least this...
-constexpr float kReferenceRatio = 4.0f;     // ...and this many times the largest step in the next half second
+// On CMU (cgspeed) T-poses the jump is 0.19-0.32 and 7-45x the steady step; ordinary first frames
+// (cmu16, 30 fps walks and runs) reach 0.1 but at most 2.4x. The ratio decides; the floor keeps
+// near-still clips (tiny steps) from flagging noise.
+constexpr float kReferenceMinJump = 0.04f;  // pose_distance at least this...
+constexpr float kReferenceRatio = 5.0f;     // ...and this many times the largest step in the next half second
 
 bool row_is_zero(const BvhDocument& doc, int f) {
   const double* r = &doc.data[static_cast<size_t>(f) * doc.channel_count];
