@@ -101,7 +101,6 @@ FrameCleanup find_clean_frames(const BvhDocument& doc, const Skeleton& skeleton,
   }
 
   if (!remove_broken) return r;
-  const int first_in = r.first;
   while (r.first <= r.last && zero[r.first]) ++r.first;
   while (r.last >= r.first && zero[r.last]) --r.last;
   // Frozen ends: identical rows repeated; keep the last of a frozen start and the first of a frozen end,
@@ -113,7 +112,7 @@ FrameCleanup find_clean_frames(const BvhDocument& doc, const Skeleton& skeleton,
     r.first = s;
     r.last = e;
   }
-  r.dropped_broken = (r.first - first_in) + (F - 1 - r.last);
+  r.dropped_broken = r.first + (F - 1 - r.last) - r.dropped_reference;
   for (int f = r.first; f <= r.last; ++f)
     if (zero[f]) r.repaired.push_back(f);
   return r;
