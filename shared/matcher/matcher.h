@@ -26,7 +26,7 @@ class Matcher {
   void build_query(const float* trajectory12, float* query27) const;
   // Searches with that query and transitions to the result (unless it is the frame playing).
   SearchResult search_and_transition(const float* trajectory12);
-  // Transitions to a chosen frame (the batched path: search done elsewhere).
+  // Transitions to a chosen frame (the batched path: search done elsewhere). No-op for the frame playing.
   void transition_to(int frame);
 
   // Advances by dt seconds (frames at the database rate). With full_pose the pose output updates.
@@ -46,6 +46,8 @@ class Matcher {
   const std::vector<Quat>& world_rotations() const { return world_rotations_; }
   int searches() const { return searches_; }
   int transitions() const { return transitions_; }
+  double search_seconds() const { return search_seconds_; }  // wall time spent in searches since reset
+  bool has_trajectory() const { return has_trajectory_; }
   const MatcherConfig& config() const { return config_; }
   const Database& database() const { return *db_; }
 
@@ -55,24 +57,32 @@ class Matcher {
 
  private:
   void update_pose();
+  void step_root(float dt);         // integrates the playing frame's root velocities for dt
+  void next_frame();                // one database frame on, with forced/automatic searches
+  SearchResult search_with(const float* trajectory12);
+  void inertialize_to(int frame);   // full path: offsets absorb the jump to `frame`
+  void decay_offsets(float dt);
+
   const Database* db_;
   const SearchIndex* index_;
   MatcherConfig config_;
   int frame_ = 0;
-  float frame_time_ = 0.0f;  // fractional frame accumulator (seconds)
-  float search_timer_ = 0.0f;
+  float frame_fraction_ = 0.0f;  // progress through the playing frame, in frames [0, 1)
+  float search_timer_ = 0.0f;    // seconds since the last search
   Vec3 root_position_ = Vec3::Zero();
   Quat root_rotation_ = Quat::Identity();
   std::vector<float> trajectory_;
-  // Inertialization offsets per joint (Holden's decaying spring offsets).
+  bool has_trajectory_ = false;
+  // Inertialization offsets per joint (Holden's decaying spring offsets); joint 1 carries the
+  // hips translation, every joint >= 1 a rotation (scaled angle-axis). Full path only.
   std::vector<Vec3> offset_positions_, offset_velocities_;
-  std::vector<Vec3> offset_rotations_, offset_angular_velocities_;  // scaled-angle-axis
-  std::vector<Vec3> local_positions_, local_velocities_;
+  std::vector<Vec3> offset_rotations_, offset_angular_velocities_;
+  std::vector<Vec3> local_positions_;
   std::vector<Quat> local_rotations_;
-  std::vector<Vec3> local_angular_velocities_;
   std::vector<Vec3> world_positions_;
   std::vector<Quat> world_rotations_;
   int searches_ = 0, transitions_ = 0;
+  double search_seconds_ = 0.0;
 };
 
 }  // namespace mmrl

@@ -14,8 +14,18 @@ struct SearchResult {
   float cost = std::numeric_limits<float>::infinity();
 };
 
-// Reference: scans every searchable frame.
+// Reference: scans every searchable frame. Throws std::invalid_argument on a NaN/inf query.
 SearchResult search_brute_force(const Database& db, const float* query27);
+
+// Squared L2 over the 27 dims, summed in dimension order (the reference cost).
+inline float feature_cost(const float* a27, const float* b27) {
+  float c = 0.0f;
+  for (int d = 0; d < feature::kDims; ++d) {
+    float t = a27[d] - b27[d];
+    c += t * t;
+  }
+  return c;
+}
 
 // Exact accelerated search: returns the same frame as brute force (up to ties).
 class SearchIndex {
@@ -26,11 +36,13 @@ class SearchIndex {
   SearchResult search(const float* query27) const;
   // Excludes nothing, but starts from a known candidate (e.g. the frame now playing) to prune early.
   SearchResult search(const float* query27, SearchResult initial) const;
-  // Many queries at once (row-major n x 27); out has n entries.
-  void search_batch(const float* queries, int n, SearchResult* out) const;
+  // Many queries at once (row-major n x 27); out has n entries. threads > 1 splits the
+  // queries over std::threads (results are identical; ignored where threads are unavailable).
+  void search_batch(const float* queries, int n, SearchResult* out, int threads = 1) const;
 
   const Database* database() const { return db_; }
-  size_t bytes() const;
+  int size() const;      // searchable frames indexed
+  size_t bytes() const;  // memory held by the index (not the database)
 
  private:
   const Database* db_ = nullptr;
