@@ -62,8 +62,6 @@ inline void locomotion_features(Database& db, std::mt19937_64& rng) {
   for (const auto& b : feature::kBlocks) {
     double sq = 0;
     size_t n = static_cast<size_t>(db.frames) * b.dims;
-    for (int g = 0; g < db.frames; ++g)
-      for (int d = b.begin; d < b.begin + b.dims; ++d) sum += db.features[g * feature::kDims + d];
     float mean[feature::kDims];
     for (int d = b.begin; d < b.begin + b.dims; ++d) {
       double m = 0;

@@ -78,6 +78,12 @@ TEST_CASE("index equals brute force on motion-like data with realistic queries",
   check_exact(db, index, 10000, true, 40);
 }
 
+TEST_CASE("index equals brute force on locomotion-like data with realistic queries", "[search]") {
+  Database db = test::feature_database(20000, FeatureKind::Locomotion, 41);
+  SearchIndex index(db);
+  check_exact(db, index, 10000, true, 42);
+}
+
 TEST_CASE("index never returns non-searchable frames", "[search]") {
   Database db = test::feature_database(6000, FeatureKind::MotionLike, 5);
   SearchIndex index(db);
