@@ -28,7 +28,7 @@ test('the RL controller runs the ONNX policy, and switching controllers works', 
   assert.equal(await page.evaluate(() => window.__mmrl.controller), 'rl');
   await page.evaluate(() => window.__mmrl.simulate(2));
   const rl = await page.evaluate(() => window.__mmrl.stats());
-  assert.ok(rl.policyMs > 0, 'policy inference was timed');
+  assert.ok(rl.policyRuns >= 10, `the policy ran at the RL step rate (${rl.policyRuns} runs in 2 s)`);
   assert.match(await page.textContent('#hud'), /policy\s*[\d.]+ ms/);
 
   await page.evaluate(() => window.__mmrl.setController('baseline'));

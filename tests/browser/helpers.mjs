@@ -35,7 +35,9 @@ export async function openPage(env, query = '', { width = 1100, height = 700 } =
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('request', (r) => requests.push(r.url()));
-  await page.goto(env.server.url + (query ? `?${query}` : ''));
+  // MMRL_TEST_QUERY (e.g. "mock=1") is for developing the tests against the JS stand-in only.
+  const q = [query, process.env.MMRL_TEST_QUERY].filter(Boolean).join('&');
+  await page.goto(env.server.url + (q ? `?${q}` : ''));
   return { page, problems, requests };
 }
 

@@ -24,6 +24,7 @@ const settings = {
 const hook = { ready: false, errors: ui.errors, mode: settings.mode, controller: settings.controller, timings: {} };
 window.__mmrl = hook;
 
+let baseNotice = '';
 let world = null, characters = null, crowdTargets = null, gui = null, contextLost = false;
 let simQueue = Promise.resolve();
 const simulate = (dt) => (simQueue = simQueue.then(() => world.advance(dt)));
@@ -69,7 +70,8 @@ async function start() {
   const colors = Array.from({ length: world.crowdSize }, (_, i) => new THREE.Color().setHSL((i * 0.618) % 1, 0.55, 0.55));
   characters.crowdColors = colors;
   applyMode(settings.mode, true);
-  ui.notice(notices.join(' '));
+  baseNotice = notices.join(' ');
+  ui.notice(baseNotice);
   buildGui();
   installInput();
   hook.timings.interactiveMs = performance.now() - t0;
@@ -121,7 +123,7 @@ function installInput() {
   window.addEventListener('resize', () => { view.resize(); renderOnce(); });
   document.addEventListener('visibilitychange', () => { last = performance.now(); });
   el.addEventListener('webglcontextlost', (e) => { e.preventDefault(); contextLost = true; ui.notice('The graphics context was lost — restoring…'); });
-  el.addEventListener('webglcontextrestored', () => { contextLost = false; ui.notice(''); hook.contextRestored = (hook.contextRestored || 0) + 1; });
+  el.addEventListener('webglcontextrestored', () => { contextLost = false; ui.notice(baseNotice); hook.contextRestored = (hook.contextRestored || 0) + 1; });
 }
 
 function setTarget(x, z) {
@@ -205,7 +207,7 @@ Object.assign(hook, {
   obstaclesAvailable: () => world.obstaclesAvailable,
   status: () => world.agents[0].ch.status(),
   observationSize: () => world.agents[0].ch.observationSize(),
-  stats: () => ({ fps, searchMicros: world.searchMicros, policyMs: world.policyMs, ...hook.timings, agents: world.agents.length }),
+  stats: () => ({ fps, searchMicros: world.searchMicros, policyMs: world.policyMs, policyRuns: world.policyRuns, ...hook.timings, agents: world.agents.length }),
   counts: () => ({ ...world.counts }),
   loseContext: () => { const ext = view.renderer.getContext().getExtension('WEBGL_lose_context'); ext.loseContext(); return ext; },
 });

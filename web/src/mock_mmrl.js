@@ -34,27 +34,27 @@ class MockCharacter {
   }
   reset(seed = 1) {
     this.x = 0; this.z = 0; this.yaw = 0; this.v = 0; this.phase = 0; this.t = 0;
-    this.goal = [0, 3]; this.steps = 0; this.frameNo = 0; this.desired = [0, 0];
+    this.g = [0, 3]; this.steps = 0; this.frameNo = 0; this.desired = [0, 0];
     this.obs = [[2, 2, 0.4], [-2, 4, 0.5], [1, 6, 0.4]];
     this.seed = seed;
   }
   setGoal(x, z) {
     if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('mmrl: goal is not finite');
-    this.goal = [x, z];
+    this.g = [x, z];
   }
   setLevel() {}
   observationSize() { return 17; }
   observationLayout() { return JSON.stringify({ slices: [{ name: 'c', begin: 0, size: 15 }, { name: 'g', begin: 15, size: 2 }] }); }
   observe() {
     const o = new Float32Array(17);
-    const dx = this.goal[0] - this.x, dz = this.goal[1] - this.z;
+    const dx = this.g[0] - this.x, dz = this.g[1] - this.z;
     const c = Math.cos(this.yaw), s = Math.sin(this.yaw);
     o[15] = (c * dx - s * dz) * 0.2; o[16] = (s * dx + c * dz) * 0.2;
     return o;
   }
   baselineAction() {
     const a = new Float32Array(12);
-    const dx = this.goal[0] - this.x, dz = this.goal[1] - this.z, d = Math.hypot(dx, dz);
+    const dx = this.g[0] - this.x, dz = this.g[1] - this.z, d = Math.hypot(dx, dz);
     const c = Math.cos(this.yaw), s = Math.sin(this.yaw);
     const lx = (c * dx - s * dz) / (d || 1), lz = (s * dx + c * dz) / (d || 1);
     const sp = Math.min(1.5, d);
@@ -110,7 +110,8 @@ class MockCharacter {
   rootYaw() { return this.yaw; }
   frame() { return this.frameNo; }
   speed() { return this.v; }
-  goalDistance() { return Math.hypot(this.goal[0] - this.x, this.goal[1] - this.z); }
+  goalDistance() { return Math.hypot(this.g[0] - this.x, this.g[1] - this.z); }
+  goal() { return [this.g[0], 0, this.g[1]]; }
   trajectoryWorld(action) {
     const out = new Float32Array(12), c = Math.cos(this.yaw), s = Math.sin(this.yaw);
     for (let k = 0; k < 3; k++) {

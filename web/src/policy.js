@@ -22,7 +22,7 @@ export class Policy {
     // The exporter may add outputs (value, log-std): prefer the one that is the action.
     const outs = session.outputNames;
     this.output = outs.find((n) => /^(action|actions|mean|mu)$/i.test(n)) || outs[0];
-    this.lastMs = 0;
+    this.lastMs = 0; this.avgMs = 0; this.runs = 0;
   }
 
   // obs: Float32Array(batch * obsSize) -> Float32Array(batch * 12)
@@ -31,6 +31,8 @@ export class Policy {
     const feeds = { [this.input]: new ort.Tensor('float32', obs, [batch, this.obsSize]) };
     const out = await this.session.run(feeds, [this.output]);
     this.lastMs = performance.now() - t0;
+    // Timers are coarse (0.1 ms) without cross-origin isolation: an average tells more than one run.
+    this.runs++; this.avgMs += (this.lastMs - this.avgMs) / Math.min(this.runs, 50);
     const data = out[this.output].data;
     if (data.length !== batch * 12) throw new Error(`policy ${this.url}: output has ${data.length} numbers, expected ${batch * 12}`);
     return data;

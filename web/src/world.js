@@ -17,7 +17,7 @@ export class World {
     this.seed = seed; this.crowdSize = crowdSize; this.rng = mulberry32(seed);
     this.mode = 'plane'; this.controller = policies.plane ? 'rl' : 'baseline';
     this.level = 0; this.agents = []; this.simTime = 0; this.nextStep = 0;
-    this.searchMicros = 0; this.policyMs = 0; this.episode = 0;
+    this.searchMicros = 0; this.policyMs = 0; this.policyRuns = 0; this.episode = 0;
     this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
     this.counts = { collision: 0, success: 0, timeout: 0 };
     this.obstaclesAvailable = this._probe('obstacles');
@@ -102,7 +102,7 @@ export class World {
       const size = policy.obsSize, batch = new Float32Array(n * size);
       this.agents.forEach((a, i) => batch.set(a.ch.observe().subarray(0, size), i * size));
       actions = await policy.run(batch, n);  // one batched call for the whole crowd
-      this.policyMs = policy.lastMs;
+      this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
     }
     let us = 0;
     this.agents.forEach((a, i) => {
