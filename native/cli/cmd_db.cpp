@@ -1,0 +1,116 @@
+// `mmrl db build`: make a database file from the synthesizer or BVH files.
+// `mmrl db info`: print its size, feature ranges, contacts and the foot-skating figure.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "native/cli/commands.h"
+#include "shared/db/database_sources.h"
+#include "shared/db/database_stats.h"
+
+namespace {
+
+struct BuildArgs {
+  std::string out;
+  bool synth = false;
+  uint64_t seed = 1;
+  double minutes = 10.0;
+  std::vector<std::string> bvh;
+  double scale = 0.0;
+  std::string roles;
+  bool no_mirror = false;
+};
+
+// --roles takes the JSON object itself or a file holding it.
+std::string roles_json(const std::string& arg) {
+  if (arg.empty()) return arg;
+  const size_t first = arg.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && arg[first] == '{') return arg;
+  std::ifstream in(arg);
+  if (!in) throw std::runtime_error("--roles: '" + arg + "' is neither a JSON object nor a readable file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void print_summary(const mmrl::Database& db) {
+  const mmrl::DatabaseStats s = mmrl::compute_database_stats(db);
+  std::printf("frames      %d (searchable %d), %.1f s at %.0f fps\n", s.frames, s.searchable, s.frames / db.fps, db.fps);
+  std::printf("clips       %d\n", s.clips);
+  std::printf("joints      %d (joint 0 = simulation root)\n", s.joints);
+  std::printf("id          %016llx\n", static_cast<unsigned long long>(db.id));
+  std::printf("memory      %zu bytes (%.2f MB), %.0f bytes per frame\n", s.bytes, s.bytes / 1048576.0, s.bytes_per_frame);
+  std::printf("contacts    left %.1f%%, right %.1f%% of frames\n", 100 * s.contact_ratio[0], 100 * s.contact_ratio[1]);
+  std::printf("foot skate  mean foot speed during contact: %.3f cm/frame, %.4f m/s (%d foot-frames)\n",
+              s.contact_foot_cm_per_frame, s.contact_foot_speed, s.contact_samples);
+  std::printf("features (raw, per block over all frames):\n");
+  std::printf("  %-22s %10s %10s %10s %10s\n", "block", "min", "max", "mean", "weight");
+  for (size_t b = 0; b < s.blocks.size(); ++b)
+    std::printf("  %-22s %10.4f %10.4f %10.4f %10.3f\n", s.blocks[b].name.c_str(), s.blocks[b].raw_min,
+                s.blocks[b].raw_max, s.blocks[b].raw_mean, db.block_weights[b]);
+}
+
+void run_build(const BuildArgs& a) {
+  if (a.synth == !a.bvh.empty()) throw std::invalid_argument("db build: give exactly one of --synth or --bvh");
+  const auto t0 = std::chrono::steady_clock::now();
+  mmrl::Database db;
+  if (a.synth) {
+    if (a.scale != 0.0 || !a.roles.empty()) throw std::invalid_argument("db build: --scale/--roles apply to --bvh only");
+    db = mmrl::build_default_database(a.seed, a.minutes, !a.no_mirror);
+  } else {
+    mmrl::ImportOptions io;
+    if (a.scale < 0.0) throw std::invalid_argument("db build: --scale must be > 0");
+    io.scale = a.scale;
+    io.role_map_json = roles_json(a.roles);
+    mmrl::DatabaseBuildOptions o;
+    o.mirror = !a.no_mirror;
+    db = mmrl::build_database_from_bvh(a.bvh, io, o);
+  }
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  mmrl::save_database(a.out, db);
+  std::printf("wrote %s (%llu bytes on disk) in %.2f s\n", a.out.c_str(),
+              static_cast<unsigned long long>(std::filesystem::file_size(a.out)), build_s);
+  print_summary(db);
+}
+
+void run_info(const std::string& path) {
+  mmrl::Database db = mmrl::load_database(path);
+  std::printf("file        %s (%llu bytes on disk)\n", path.c_str(),
+              static_cast<unsigned long long>(std::filesystem::file_size(path)));
+  print_summary(db);
+  std::printf("clip list:\n");
+  for (size_t c = 0; c < db.clip_names.size(); ++c)
+    std::printf("  %-28s frames [%d, %d)  %.2f m/s  heading %+.0f deg\n", db.clip_names[c].c_str(), db.range_starts[c],
+                db.range_stops[c], mmrl::clip_mean_speed(db, static_cast<int>(c)),
+                mmrl::clip_heading_change(db, static_cast<int>(c)) * 180.0 / M_PI);
+}
+
+mmrl::cli::Registrar reg("db", [](CLI::App& app) {
+  auto* db = app.add_subcommand("db", "Build or inspect a motion database file");
+  db->require_subcommand(1);
+
+  auto args = std::make_shared<BuildArgs>();
+  auto* build = db->add_subcommand("build", "Build a database from synthesized motion or BVH files");
+  build->add_option("--out", args->out, "Output database file")->required();
+  auto* synth = build->add_flag("--synth", args->synth, "Use the procedural locomotion synthesizer");
+  build->add_option("--seed", args->seed, "Synthesizer seed")->needs(synth);
+  build->add_option("--minutes", args->minutes, "Synthesized minutes (before mirroring)")->needs(synth);
+  auto* bvh = build->add_option("--bvh", args->bvh, "BVH files or directories of them")->expected(1, -1);
+  build->add_option("--scale", args->scale, "File units -> metres (default: inferred)")->needs(bvh);
+  build->add_option("--roles", args->roles, "Role overrides: a JSON object or a file with one")->needs(bvh);
+  synth->excludes(bvh);
+  build->add_flag("--no-mirror", args->no_mirror, "Do not add mirrored copies of the clips");
+  build->callback([args] { run_build(*args); });
+
+  auto path = std::make_shared<std::string>();
+  auto* info = db->add_subcommand("info", "Print a database file's figures");
+  info->add_option("file", *path, "Database file")->required();
+  info->callback([path] { run_info(*path); });
+});
+
+}  // namespace
