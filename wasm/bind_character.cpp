@@ -86,8 +86,7 @@ float goal_distance(const CharacterHandle& h) { return guard([&] { return get(h)
 val goal(const CharacterHandle& h) {
   return guard([&] {
     const Vec3 g = get(h).goal();
-    const float xz[2] = {g.x(), g.z()};
-    return float32_copy(xz, 2);
+    return float32_copy(g.data(), 3);
   });
 }
 
