@@ -19,7 +19,7 @@ FootPose pivoted(const V3& plant, double yaw, double pitch, const V3& pivot_loca
 }
 
 // Fraction of the swing after which the foot is over its foothold (the rest is setting it down).
-double arrival(const Stance& to) { return lerp(0.93, 0.96, to.g); }
+double arrival(const Stance& to) { return lerp(0.93, 0.95, to.g); }
 
 const V3 kHeelLocal(0.0, -kAnkleHeight, -kHeelBack);
 const V3 kToeLocal(0.0, -kToeDrop, kToeForward);
@@ -51,6 +51,8 @@ FootPose swing_pose(const Stance& from, const Stance& to, double t) {
   const double s = min_jerk(tau / arrival(to));
   FootPose p;
   p.ankle = a.ankle + (b.ankle - a.ankle) * s;
+  // Height between the footholds settles a little before the foot is over its target.
+  p.ankle.y() = lerp(a.ankle.y(), b.ankle.y(), min_jerk(tau / (arrival(to) - 0.04)));
   // Lift early, land softly: peak at a third of the swing, zero vertical speed at landing.
   const double bump = 6.75 * tau * (1.0 - tau) * (1.0 - tau);
   p.ankle.y() += to.clearance * bump;

@@ -131,7 +131,7 @@ void place_feet(const std::vector<RootFrame>& root, double fps, GaitPlan& plan) 
       s.heel_time = 0.15 * nominal;
       s.toe_time = lerp(0.40, 0.55, s.g) * nominal;
       const double in_len = k > 0 ? (s.plant - list[k - 1].plant).norm() : 0.0;
-      s.clearance = swing_clearance(v, s.g) * std::max(0.35, clamp01(in_len / 0.5));
+      s.clearance = swing_clearance(v, s.g) * std::max(0.6, clamp01(in_len / 0.5));  // even small steps lift
     }
   }
 }

@@ -44,7 +44,8 @@ std::vector<RootFrame> simulate_root(const std::vector<Command>& commands, doubl
     const V3 v_goal = speed * forward_of(desired_facing + cmd.move_dir);
 
     const bool braking = v_goal.norm() < speed_now - 0.05;
-    const double halflife = braking ? 0.28 : (cmd.speed > 2.2 ? 0.45 : 0.35);
+    // Runners need a few strides to stop.
+    const double halflife = braking ? (speed_now > 2.2 ? 0.5 : 0.28) : (cmd.speed > 2.2 ? 0.45 : 0.35);
     s.pos.y() = 0.0;
     spring_character(s.pos, s.vel, s.acc, v_goal, halflife, dt);
     spring_damper(s.yaw, yaw_v, desired_facing, 0.15, dt);
