@@ -7,7 +7,9 @@ import { loadMmrl, coreFixture, maxError } from './mmrl_module.mjs';
 
 const TOL = 1e-5;
 const M = await loadMmrl();
-const fx = coreFixture();
+// Read inside the tests, so a missing fixture fails them with its message.
+let fx = null;
+const fixture = () => (fx ??= coreFixture());
 
 function checkDatabase(db, label) {
   assert.equal(db.frames(), fx.frames, `${label}: frames`);
@@ -40,6 +42,7 @@ function checkSearch(db) {
 }
 
 test('the database from the native bytes equals the native one', () => {
+  fixture();
   const db = M.Database.fromBytes(fx.dbBytes);
   assert.equal(db.id(), fx.db_id);
   checkDatabase(db, 'fromBytes');
@@ -49,6 +52,7 @@ test('the database from the native bytes equals the native one', () => {
 });
 
 test('Database.synthesize with the fixture seed rebuilds the native database (deterministic across compilers)', () => {
+  fixture();
   const db = M.Database.synthesize(fx.seed, fx.minutes, fx.mirror);
   checkDatabase(db, 'synthesize');
   assert.equal(db.id(), fx.db_id, 'content hash');
@@ -57,6 +61,7 @@ test('Database.synthesize with the fixture seed rebuilds the native database (de
 });
 
 test('a matcher run follows the native root path', () => {
+  fixture();
   const db = M.Database.fromBytes(fx.dbBytes);
   const index = new M.SearchIndex(db);
   const run = fx.matcher;
