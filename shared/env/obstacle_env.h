@@ -1,0 +1,86 @@
+#pragma once
+// The moving-obstacles target-location task of the paper: the plane task plus 100 drifting
+// discs, a local occupancy sensor in the observation, collisions that end the episode and a
+// reward for trajectories that stay clear of the obstacles.
+#include "shared/env/curriculum.h"
+#include "shared/env/obstacle_hash.h"
+#include "shared/env/plane_env.h"
+#include "shared/env/sensor.h"
+
+namespace mmrl {
+
+struct ObstacleEnvConfig {
+  float step_seconds = 0.2f;
+  float goal_min_distance = 1.0f;
+  float success_radius = 0.5f;
+  float success_bonus = 10.0f;
+  int max_steps = 1000;            // timeout at t >= max_steps
+  float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
+  float character_radius = 0.3f;   // the character is a disc of this radius for collisions
+  bool hit_reward = true;          // false: the "no hit reward" ablation
+  int level = kCurriculumMaxLevel; // curriculum level used by reset (speed factor, goal area)
+  float hash_cell = 1.2f;          // spatial hash cell, metres
+  ObstacleFieldConfig field;
+  SensorConfig sensor;
+  MatcherConfig matcher = plane_env_default_matcher();
+};
+
+void validate(const ObstacleEnvConfig& c);  // throws std::invalid_argument with the reason
+
+// Observation: [c (15), g (2, goal x,z in root frame * goal_obs_scale), o (sensor.size(), sensor.h)].
+// Step: the searched frame plays for step_seconds frame by frame; obstacles move with it and after
+// every played frame the character disc is tested against them: a collision ends the episode.
+// Reward: exp(-|g|) + exp(-hits) with hit reward, exp(-|g|) without; hits = how many of the
+// action's 3 future trajectory positions (denormalized, root frame -> world, obstacles as they
+// are when the action is given) lie inside an obstacle. Success (|g| < success_radius, not
+// colliding) adds success_bonus and ends; timeout at max_steps. A rejected action earns 0.
+// Reset: as the plane task (goal in the level's goal area), then the obstacles, clear of
+// start and goal, with speeds times the level's factor.
+class ObstacleEnv : public Env {
+ public:
+  ObstacleEnv(const Database& db, const SearchIndex& index, ObstacleEnvConfig config = {});
+  const ObservationLayout& observation_layout() const override { return layout_; }
+  void reset(std::mt19937_64& rng) override;
+  void observe(float* obs) const override;
+  bool begin_step(const float* action, float* query27, StepInfo& info) override;
+  void end_step(const SearchResult& result, StepInfo& info) override;
+  Matcher& matcher() override { return matcher_; }
+  const Matcher& matcher() const override { return matcher_; }
+  std::string name() const override { return "obstacles"; }
+  const SearchIndex* search_index() const override { return index_; }
+  bool target(Vec3& world) const override { world = goal_; return true; }
+  float step_seconds() const override { return config_.step_seconds; }
+
+  void set_level(int level);  // applies from the next reset
+  int level() const { return config_.level; }
+  // Hand-built scenes (tests, the page): replaces obstacles and goal now.
+  void set_scene(std::vector<Obstacle> obstacles, const Vec3& world_goal);
+  void set_goal(const Vec3& world_goal) { goal_ = world_goal; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const Vec3& goal() const { return goal_; }
+  Vec2 goal_local() const;
+  int steps() const { return t_; }
+  bool colliding() const;  // the character disc overlaps an obstacle now
+  // Trajectory positions of a (normalized) action inside obstacles now (clamped like a step).
+  int count_hits(const float* action12) const;
+  void sense(float* out) const;  // the sensor slice alone
+  const ObstacleEnvConfig& config() const { return config_; }
+
+ private:
+  void rebuild_hash();
+
+  const Database* db_;
+  const SearchIndex* index_;
+  ObstacleEnvConfig config_;
+  Matcher matcher_;
+  ObservationLayout layout_;
+  std::vector<int> start_frames_;
+  std::vector<Obstacle> obstacles_;
+  ObstacleHash hash_;
+  mutable std::vector<int> scratch_;
+  Vec3 goal_ = Vec3::Zero();
+  int t_ = 0;
+  int pending_hits_ = 0;  // of the action given in begin_step
+};
+
+}  // namespace mmrl
