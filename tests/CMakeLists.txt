@@ -19,5 +19,8 @@ mmrl_add_tests(matcher DEPS mmrl_matcher mmrl_synth)
 mmrl_add_tests(env DEPS mmrl_env mmrl_synth)
 mmrl_add_tests(realdata DEPS mmrl_db mmrl_synth)
 if(MMRL_BUILD_NATIVE)
+  # Imported targets from native/ are directory-scoped: find them here too for the ppo tests.
+  find_package(Torch REQUIRED)
+  find_package(ONNX REQUIRED)
   mmrl_add_tests(ppo DEPS mmrl_ppo mmrl_onnx mmrl_core)
 endif()

@@ -1,0 +1,71 @@
+// `mmrl eval`: fixed evaluation episodes for an ONNX policy (run by the native ONNX evaluator)
+// or the spring baseline; prints success ratio, time to target (mean, std, median), return.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "native/cli/commands.h"
+#include "native/onnx/onnx_controller.h"
+#include "native/ppo/baseline_controller.h"
+#include "native/ppo/eval_report.h"
+#include "native/ppo/run_database.h"
+#include "native/ppo/task_env.h"
+
+namespace {
+
+using namespace mmrl;
+
+struct EvalArgs {
+  std::string policy, controller, env, db, cache = "runs/.cache", json;
+  int episodes = 100;
+  uint64_t seed = 1000003;  // the trainer's default eval_seed
+};
+
+void run_eval(const EvalArgs& a) {
+  if (a.policy.empty() == a.controller.empty()) throw std::runtime_error("eval: give exactly one of --policy or --controller");
+  if (a.episodes <= 0) throw std::runtime_error("eval: --episodes must be > 0");
+  std::unique_ptr<onnx_policy::OnnxPolicy> policy;
+  std::string env = a.env;
+  if (!a.policy.empty()) {
+    policy = std::make_unique<onnx_policy::OnnxPolicy>(onnx_policy::OnnxPolicy::load(a.policy));
+    if (env.empty()) env = policy->metadata().env;
+  } else if (a.controller != "baseline") {
+    throw std::runtime_error("eval: unknown controller '" + a.controller + "' (known: baseline)");
+  }
+  if (env.empty()) env = "plane";
+  const Database db = ppo::run_database(a.db, a.cache);
+  const SearchIndex index(db);
+  auto batch = ppo::make_task_batch(env, db, index, a.episodes);
+  ppo::Controller controller;
+  std::string label;
+  if (policy) {
+    policy->check_compatible(env, batch->observation_layout_json(), db.id);
+    controller = onnx_policy::onnx_controller(*policy);
+    label = a.policy;
+  } else {
+    controller = ppo::baseline_controller();
+    label = "baseline";
+  }
+  const ppo::EvalResult r = ppo::evaluate(*batch, controller, a.seed, batch->step_seconds());
+  std::printf("%s", ppo::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
+  std::printf("  eval wall time    %.2f s\n", r.seconds);
+  if (!a.json.empty()) std::ofstream(a.json) << ppo::eval_json(label, r) << "\n";
+}
+
+mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate an ONNX policy or the baseline on fixed episodes");
+  cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
+  cmd->add_option("--controller", a->controller, "built-in controller: baseline");
+  cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str();
+  cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
+  cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
+  cmd->add_option("--json", a->json, "also write the figures as JSON here");
+  cmd->callback([a] { run_eval(*a); });
+});
+
+}  // namespace

@@ -1,0 +1,132 @@
+// `mmrl train`: PPO on a task, with logs, checkpoints (--resume continues exactly), and at the
+// end the exported policy.onnx evaluated on the fixed episodes through the ONNX evaluator.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "native/cli/commands.h"
+#include "native/onnx/onnx_controller.h"
+#include "native/onnx/onnx_export.h"
+#include "native/ppo/eval_report.h"
+#include "native/ppo/progress.h"
+#include "native/ppo/run_database.h"
+#include "native/ppo/run_info.h"
+#include "native/ppo/run_log.h"
+#include "native/ppo/task_env.h"
+#include "native/ppo/trainer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace mmrl;
+
+struct TrainArgs {
+  std::string env = "plane", out, config, db, cache = "runs/.cache";
+  int64_t steps = 0;
+  uint64_t seed = 1;
+  int threads = 2;
+  bool resume = false, quiet = false;
+  bool no_hit_reward = false, no_curriculum = false;  // obstacle ablations
+  std::vector<std::string> sets;
+  CLI::Option *steps_opt = nullptr, *seed_opt = nullptr, *threads_opt = nullptr, *env_opt = nullptr;
+};
+
+void run_train(const TrainArgs& a) {
+  fs::create_directories(a.out);
+  const std::string checkpoint = a.out + "/checkpoint.pt";
+  ppo::PpoConfig c;
+  if (a.resume) {
+    if (!fs::exists(checkpoint)) throw std::runtime_error("--resume: no checkpoint at " + checkpoint);
+    if (!a.config.empty() || !a.sets.empty() || a.seed_opt->count() || a.env_opt->count() ||
+        a.no_hit_reward || a.no_curriculum)
+      throw std::runtime_error("--resume continues the saved config: only --steps and --threads may be given");
+    c = ppo::Trainer::checkpoint_config(checkpoint);
+    if (a.steps_opt->count()) c.total_steps = a.steps;
+    if (a.threads_opt->count()) c.threads = a.threads;  // allowed, but then the curve may differ in the last bits
+  } else {
+    if (!a.config.empty()) c = ppo::load_config(a.config);
+    if (a.env_opt->count()) c.env = a.env;
+    if (a.steps_opt->count()) c.total_steps = a.steps;
+    if (a.seed_opt->count()) c.seed = a.seed;
+    if (a.threads_opt->count()) c.threads = a.threads;
+    for (const auto& s : a.sets) ppo::apply_override(c, s);
+    if (a.no_hit_reward) c.hit_reward = false;
+    if (a.no_curriculum) c.curriculum = false;
+    ppo::validate(c);
+  }
+  { std::ofstream(a.out + "/config.json") << ppo::to_json(c) << "\n"; }
+
+  std::string db_file = a.db;
+  if (a.resume && db_file.empty()) db_file = ppo::read_run_info(a.out).db_file;
+  const Database db = ppo::run_database(db_file, a.cache);
+  const SearchIndex index(db);
+  ppo::RunInfo info{c.env, db_file, db.id, ppo::process_command_line()};
+  if (a.resume) {
+    const ppo::RunInfo before = ppo::read_run_info(a.out);
+    if (before.database_id != db.id) throw std::runtime_error("--resume: the database differs from the run's");
+    info.command_line = before.command_line + " ; " + info.command_line;
+  }
+  ppo::write_run_info(a.out, info);
+
+  ppo::Trainer trainer(c, ppo::make_task_batch(c.env, db, index, c.num_envs, {c.hit_reward, c.curriculum}));
+  if (a.resume) trainer.load_checkpoint(checkpoint);
+  std::fprintf(stderr, "train %s: %s, obs %d, %d envs x %d steps, %lld steps total, seed %llu, %d threads, db %016llx\n",
+               a.out.c_str(), c.env.c_str(), trainer.env().observation_size(), c.num_envs, c.rollout_steps,
+               static_cast<long long>(c.total_steps), static_cast<unsigned long long>(c.seed), c.threads,
+               static_cast<unsigned long long>(db.id));
+
+  ppo::RunLog log(a.out, a.resume ? trainer.iteration() : -1);
+  ppo::Progress progress(c.total_steps, trainer.global_step());
+  ppo::IterationStats last;
+  last.steps = trainer.global_step();
+  last.wall_seconds = trainer.wall_seconds();
+  while (!trainer.finished()) {
+    last = trainer.iterate();
+    log.append(last);
+    if (!a.quiet) progress.update(last);
+    if (c.checkpoint_every > 0 && last.iteration % c.checkpoint_every == 0) trainer.save_checkpoint(checkpoint);
+  }
+  trainer.save_checkpoint(checkpoint);
+  progress.finish(last);
+
+  onnx_policy::PolicyWeights w = trainer.policy_weights();
+  w.meta.database_id = db.id;
+  w.meta.command_line = info.command_line;
+  const std::string policy_path = a.out + "/policy.onnx";
+  onnx_policy::export_onnx(w, policy_path);
+
+  const auto policy = onnx_policy::OnnxPolicy::load(policy_path);
+  auto eval_env = ppo::make_task_batch(c.env, db, index, c.eval_episodes, {c.hit_reward, false});
+  eval_env->set_level(10);  // obstacles: evaluated at the hardest curriculum level (no-op for plane)
+  policy.check_compatible(c.env, eval_env->observation_layout_json(), db.id);
+  const ppo::EvalResult r =
+      ppo::evaluate(*eval_env, onnx_policy::onnx_controller(policy), c.eval_seed, eval_env->step_seconds());
+  std::printf("wrote %s (%lld steps, %.1f s training)\n", policy_path.c_str(),
+              static_cast<long long>(trainer.global_step()), trainer.wall_seconds());
+  std::printf("%s", ppo::format_eval("policy.onnx", r).c_str());
+  std::ofstream(a.out + "/eval.json") << ppo::eval_json("policy.onnx", r) << "\n";
+}
+
+mmrl::cli::Registrar reg("train", [](CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand("train", "Train a PPO policy (writes log.csv/jsonl, checkpoint.pt, policy.onnx)");
+  a->env_opt = cmd->add_option("--env", a->env, "task: plane or obstacles")->capture_default_str();
+  a->steps_opt = cmd->add_option("--steps", a->steps, "total env steps (default: the config's)");
+  a->seed_opt = cmd->add_option("--seed", a->seed, "seed (default: the config's)");
+  cmd->add_option("--out", a->out, "run directory, e.g. runs/NAME")->required();
+  cmd->add_option("--config", a->config, "JSON config (default: built-in = configs/plane.json)")->check(CLI::ExistingFile);
+  cmd->add_flag("--resume", a->resume, "continue from OUT/checkpoint.pt");
+  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)");
+  cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
+  cmd->add_option("--set", a->sets, "override a config key: --set key=value (repeatable)");
+  cmd->add_flag("--quiet", a->quiet, "no progress output");
+  cmd->add_flag("--no-hit-reward", a->no_hit_reward, "obstacles: reward exp(-|g|) only (ablation)");
+  cmd->add_flag("--no-curriculum", a->no_curriculum, "obstacles: train at level 10 from the start (ablation)");
+  cmd->callback([a] { run_train(*a); });
+});
+
+}  // namespace

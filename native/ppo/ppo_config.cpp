@@ -1,0 +1,133 @@
+#include "native/ppo/ppo_config.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace mmrl::ppo {
+namespace {
+
+using nlohmann::json;
+
+// One list of fields, used both ways, so JSON and struct cannot drift apart.
+template <class Config, class F>
+void for_each_field(Config& c, F&& f) {
+  f("env", c.env); f("total_steps", c.total_steps); f("seed", c.seed); f("threads", c.threads);
+  f("num_envs", c.num_envs); f("rollout_steps", c.rollout_steps);
+  f("hidden", c.hidden); f("activation", c.activation); f("init_log_std", c.init_log_std);
+  f("obs_clip", c.obs_clip);
+  f("learning_rate", c.learning_rate); f("anneal_lr", c.anneal_lr); f("gamma", c.gamma);
+  f("gae_lambda", c.gae_lambda); f("update_epochs", c.update_epochs); f("num_minibatches", c.num_minibatches);
+  f("clip_coef", c.clip_coef); f("clip_vloss", c.clip_vloss); f("ent_coef", c.ent_coef); f("vf_coef", c.vf_coef);
+  f("max_grad_norm", c.max_grad_norm); f("norm_adv", c.norm_adv); f("target_kl", c.target_kl);
+  f("eval_episodes", c.eval_episodes); f("eval_seed", c.eval_seed); f("checkpoint_every", c.checkpoint_every);
+  f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
+}
+
+template <class T>
+void read_value(const json& j, const std::string& key, T& out) {
+  try {
+    out = j.get<T>();
+  } catch (const std::exception&) {
+    throw std::runtime_error("config: key '" + key + "' has the wrong type (" + j.dump() + ")");
+  }
+}
+
+}  // namespace
+
+std::string to_json(const PpoConfig& config) {
+  json j = json::object();
+  PpoConfig c = config;
+  for_each_field(c, [&](const char* key, auto& v) { j[key] = v; });
+  return j.dump(2);
+}
+
+PpoConfig config_from_json(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("config: not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw std::runtime_error("config: expected a JSON object");
+  PpoConfig c;
+  size_t known = 0;
+  for_each_field(c, [&](const char* key, auto& v) {
+    if (j.contains(key)) { read_value(j[key], key, v); ++known; }
+  });
+  if (known != j.size()) {
+    PpoConfig probe;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      bool found = false;
+      for_each_field(probe, [&](const char* key, auto&) { found = found || it.key() == key; });
+      if (!found) throw std::runtime_error("config: unknown key '" + it.key() + "'");
+    }
+  }
+  validate(c);
+  return c;
+}
+
+PpoConfig load_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("config: cannot open " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return config_from_json(ss.str());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+void apply_override(PpoConfig& c, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::runtime_error("--set expects key=value, got '" + assignment + "'");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  bool found = false;
+  std::string names;
+  for_each_field(c, [&](const char* name, auto& v) {
+    names += std::string(names.empty() ? "" : ", ") + name;
+    if (key != name) return;
+    found = true;
+    using T = std::decay_t<decltype(v)>;
+    json value;
+    if constexpr (std::is_same_v<T, std::string>) {
+      value = text;
+    } else {
+      try {
+        value = json::parse(text);
+      } catch (const std::exception&) {
+        throw std::runtime_error("--set " + key + ": cannot parse '" + text + "'");
+      }
+    }
+    read_value(value, key, v);
+  });
+  if (!found) throw std::runtime_error("--set: unknown key '" + key + "' (known: " + names + ")");
+  validate(c);
+}
+
+int64_t batch_size(const PpoConfig& c) { return static_cast<int64_t>(c.num_envs) * c.rollout_steps; }
+
+void validate(const PpoConfig& c) {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::runtime_error(std::string("config: ") + what);
+  };
+  need(c.num_envs > 0, "num_envs must be > 0");
+  need(c.rollout_steps > 0, "rollout_steps must be > 0");
+  need(c.total_steps > 0, "total_steps must be > 0");
+  need(c.hidden > 0, "hidden must be > 0");
+  need(c.activation == "tanh" || c.activation == "relu", "activation must be \"tanh\" or \"relu\"");
+  need(c.update_epochs > 0, "update_epochs must be > 0");
+  need(c.num_minibatches > 0 && c.num_minibatches <= batch_size(c), "num_minibatches must be in [1, num_envs*rollout_steps]");
+  need(c.learning_rate > 0, "learning_rate must be > 0");
+  need(c.gamma > 0 && c.gamma <= 1, "gamma must be in (0, 1]");
+  need(c.gae_lambda >= 0 && c.gae_lambda <= 1, "gae_lambda must be in [0, 1]");
+  need(c.threads > 0, "threads must be > 0");
+  need(c.obs_clip >= 0, "obs_clip must be >= 0");
+  need(c.eval_episodes > 0, "eval_episodes must be > 0");
+}
+
+}  // namespace mmrl::ppo

@@ -1,0 +1,57 @@
+#pragma once
+// Every knob of the trainer. Defaults are the ones that work out of the box on the plane task;
+// configs/plane.json holds the same values, and `--set key=value` overrides any of them.
+#include <cstdint>
+#include <string>
+
+namespace mmrl::ppo {
+
+struct PpoConfig {
+  // Task and run.
+  std::string env = "plane";
+  int64_t total_steps = 100000;  // env steps (all envs together)
+  uint64_t seed = 1;
+  int threads = 2;               // torch::set_num_threads
+  int num_envs = 64;
+  int rollout_steps = 32;        // per env per iteration; every iteration starts fresh episodes
+
+  // Networks: two hidden layers each (paper), Gaussian head with state-independent log-std.
+  int hidden = 128;
+  std::string activation = "tanh";  // "tanh" or "relu"
+  float init_log_std = -0.5f;
+  float obs_clip = 10.0f;        // normalized observations are clipped to +-obs_clip (0: off)
+
+  // PPO (CleanRL ppo_continuous_action names).
+  float learning_rate = 1e-3f;
+  bool anneal_lr = true;
+  float gamma = 0.97f;
+  float gae_lambda = 0.95f;
+  int update_epochs = 5;
+  int num_minibatches = 4;
+  float clip_coef = 0.2f;
+  bool clip_vloss = false;
+  float ent_coef = 0.0f;
+  float vf_coef = 0.5f;
+  float max_grad_norm = 0.5f;
+  bool norm_adv = true;
+  float target_kl = 0.0f;        // > 0: stop the epochs of an iteration once approx-KL exceeds it
+
+  // Evaluation (deterministic mean policy on fixed episodes).
+  int eval_episodes = 100;
+  uint64_t eval_seed = 1000003;
+  int checkpoint_every = 1;      // iterations between checkpoints (0 = only at the end)
+
+  // Obstacle task switches (the paper's ablations: --no-hit-reward, --no-curriculum).
+  bool hit_reward = true;
+  bool curriculum = true;
+};
+
+std::string to_json(const PpoConfig& c);                 // pretty JSON
+PpoConfig config_from_json(const std::string& text);     // unknown keys or wrong types throw
+PpoConfig load_config(const std::string& path);
+// "key=value": value parsed as the key's type; unknown key throws naming the known ones.
+void apply_override(PpoConfig& c, const std::string& assignment);
+int64_t batch_size(const PpoConfig& c);                  // num_envs * rollout_steps
+void validate(const PpoConfig& c);                       // throws on nonsense (zero envs, ...)
+
+}  // namespace mmrl::ppo

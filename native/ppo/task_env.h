@@ -1,0 +1,25 @@
+#pragma once
+// The mmrl tasks ("plane", later "obstacles") as BatchEnvs over the shared VecEnv.
+#include <functional>
+
+#include "native/ppo/batch_env.h"
+#include "shared/search/search.h"
+
+namespace mmrl::ppo {
+
+using EnvMaker = std::function<std::unique_ptr<Env>()>;
+
+// n envs made by `make`, stepped by a VecEnv (one batched search per step).
+std::unique_ptr<BatchEnv> make_vec_batch(EnvMaker make, const SearchIndex& index, int n);
+// Env by name over a database: "plane" (and "obstacles" once its env exists). Throws on unknown names.
+EnvMaker task_env_maker(const std::string& env_name, const Database& db, const SearchIndex& index);
+std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
+                                          const SearchIndex& index, int n);
+
+// Switches of the obstacle task (ignored by "plane"). With curriculum the batch starts at level 0
+// and BatchEnv::end_iteration promotes it; without, it stays at level 10. set_level overrides.
+struct TaskOptions { bool hit_reward = true; bool curriculum = true; };
+std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
+                                          const SearchIndex& index, int n, const TaskOptions& options);
+
+}  // namespace mmrl::ppo

@@ -1,0 +1,414 @@
+#include "native/ppo/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include <torch/torch.h>
+
+#include "native/ppo/agent.h"
+#include "native/ppo/gae.h"
+#include "native/ppo/ppo_loss.h"
+
+namespace mmrl::ppo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+torch::Tensor as_tensor(float* data, std::vector<int64_t> shape) {
+  return torch::from_blob(data, shape, torch::kFloat32);
+}
+
+torch::Tensor bytes_tensor(const std::string& s) {
+  return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())}, torch::kUInt8).clone();
+}
+std::string tensor_bytes(const torch::Tensor& t) {
+  const torch::Tensor c = t.contiguous();
+  return std::string(reinterpret_cast<const char*>(c.data_ptr<uint8_t>()), static_cast<size_t>(c.numel()));
+}
+torch::Tensor doubles_tensor(const std::vector<double>& v) {
+  return torch::from_blob(const_cast<double*>(v.data()), {static_cast<int64_t>(v.size())}, torch::kFloat64).clone();
+}
+// A fresh tensor per key: reading into a defined tensor would keep that tensor's dtype.
+torch::Tensor read(torch::serialize::InputArchive& archive, const std::string& key) {
+  torch::Tensor t;
+  archive.read(key, t);
+  return t;
+}
+std::vector<double> tensor_doubles(const torch::Tensor& t) {
+  const torch::Tensor c = t.contiguous().to(torch::kFloat64);
+  return std::vector<double>(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
+}
+
+}  // namespace
+
+uint64_t iteration_seed(uint64_t seed, int iteration) {
+  uint64_t z = seed + 0x9e3779b97f4a7c15ull * static_cast<uint64_t>(iteration + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+struct Trainer::Impl {
+  PpoConfig cfg;
+  std::unique_ptr<BatchEnv> env;
+  int n = 0, d = 0, T = 0;
+  static constexpr int A = BatchEnv::action_size();
+  mutable Agent agent{nullptr};  // const methods run forwards (no state change)
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  RunningNorm norm;
+  std::mt19937_64 rng;  // action noise and minibatch shuffles (torch's generator only initializes weights)
+  int iteration = 0;
+  int64_t global_step = 0;
+  double wall = 0;
+
+  // Rollout storage, time-major (t * n + i).
+  std::vector<float> obs, actions, logprobs, rewards, dones, values;
+  std::vector<float> raw_obs, advantages, returns, last_values;
+  std::vector<StepInfo> infos;
+
+  int num_iterations() const {
+    const int64_t b = batch_size(cfg);
+    return static_cast<int>((cfg.total_steps + b - 1) / b);
+  }
+
+  void forward(const float* obs_norm, int rows, float* mean_out, float* value_out) const {
+    torch::InferenceMode guard;
+    const torch::Tensor x = as_tensor(const_cast<float*>(obs_norm), {rows, d});
+    const torch::Tensor m = agent->mean(x).contiguous();
+    std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
+    if (value_out) {
+      const torch::Tensor v = agent->value(x).contiguous();
+      std::copy(v.data_ptr<float>(), v.data_ptr<float>() + rows, value_out);
+    }
+  }
+};
+
+Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_(std::make_unique<Impl>()) {
+  validate(config);
+  if (!env) throw std::invalid_argument("Trainer: no environment");
+  if (env->size() != config.num_envs)
+    throw std::invalid_argument("Trainer: env batch has " + std::to_string(env->size()) + " envs, config says " +
+                                std::to_string(config.num_envs));
+  Impl& m = *impl_;
+  m.cfg = config;
+  m.env = std::move(env);
+  m.n = m.env->size();
+  m.d = m.env->observation_size();
+  m.T = config.rollout_steps;
+  torch::set_num_threads(config.threads);
+  torch::manual_seed(config.seed);
+  m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std);
+  m.optimizer = std::make_unique<torch::optim::Adam>(
+      m.agent->parameters(), torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
+  m.norm = RunningNorm(m.d);
+  m.norm.clip = config.obs_clip;
+  m.rng.seed(config.seed);
+  const size_t steps = static_cast<size_t>(m.T) * m.n;
+  m.obs.resize(steps * m.d);
+  m.actions.resize(steps * Impl::A);
+  m.logprobs.resize(steps);
+  m.rewards.resize(steps);
+  m.dones.resize(steps);
+  m.values.resize(steps);
+  m.advantages.resize(steps);
+  m.returns.resize(steps);
+  m.raw_obs.resize(static_cast<size_t>(m.n) * m.d);
+  m.last_values.resize(m.n);
+  m.infos.resize(m.n);
+}
+
+Trainer::~Trainer() = default;
+
+bool Trainer::finished() const { return impl_->global_step >= impl_->cfg.total_steps; }
+
+IterationStats Trainer::iterate() {
+  Impl& m = *impl_;
+  const PpoConfig& c = m.cfg;
+  const int n = m.n, d = m.d, T = m.T, A = Impl::A;
+  IterationStats st;
+
+  // Learning-rate annealing (linear to zero over the run).
+  double lr = c.learning_rate;
+  if (c.anneal_lr) lr *= std::max(0.0, 1.0 - static_cast<double>(m.iteration) / m.num_iterations());
+  for (auto& group : m.optimizer->param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+  st.learning_rate = lr;
+
+  // ---- Rollout: one batched forward per step for all envs.
+  const auto t_rollout = Clock::now();
+  std::vector<float> log_std(A), std_dev(A);
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor ls = m.agent->log_std.contiguous();
+    for (int j = 0; j < A; ++j) log_std[j] = ls.data_ptr<float>()[j], std_dev[j] = std::exp(log_std[j]);
+  }
+  const float half_log_2pi = 0.5f * std::log(2.0f * static_cast<float>(M_PI));
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  std::vector<float> mean(static_cast<size_t>(n) * A);
+  std::vector<double> ep_return(n, 0.0);
+  std::vector<int> ep_length(n, 0);
+  double sum_return = 0, sum_length = 0;
+  int successes = 0;
+
+  m.env->reset(iteration_seed(c.seed, m.iteration), m.raw_obs.data());
+  for (int t = 0; t < T; ++t) {
+    float* obs_t = &m.obs[static_cast<size_t>(t) * n * d];
+    m.norm.update(m.raw_obs.data(), n);
+    m.norm.normalize(m.raw_obs.data(), obs_t, n);
+    m.forward(obs_t, n, mean.data(), &m.values[static_cast<size_t>(t) * n]);
+
+    float* act_t = &m.actions[static_cast<size_t>(t) * n * A];
+    for (int i = 0; i < n; ++i) {
+      float logp = 0.0f;
+      for (int j = 0; j < A; ++j) {
+        const float eps = normal(m.rng);
+        act_t[i * A + j] = mean[i * A + j] + std_dev[j] * eps;
+        logp += -0.5f * eps * eps - log_std[j] - half_log_2pi;
+      }
+      m.logprobs[static_cast<size_t>(t) * n + i] = logp;
+    }
+
+    m.env->step(act_t, m.raw_obs.data(), m.infos.data());
+    for (int i = 0; i < n; ++i) {
+      const StepInfo& info = m.infos[i];
+      const size_t k = static_cast<size_t>(t) * n + i;
+      m.rewards[k] = info.reward;
+      m.dones[k] = info.done ? 1.0f : 0.0f;
+      ep_return[i] += info.reward;
+      ep_length[i] += 1;
+      st.invalid_actions += info.action_invalid ? 1 : 0;
+      if (info.done) {
+        st.episodes += 1;
+        successes += info.success ? 1 : 0;
+        sum_return += ep_return[i];
+        sum_length += ep_length[i];
+        ep_return[i] = 0.0;
+        ep_length[i] = 0;
+      }
+    }
+  }
+  // Episodes still running at the end are cut here: bootstrap from the value of where they are.
+  {
+    std::vector<float> last_obs(static_cast<size_t>(n) * d);
+    m.norm.normalize(m.raw_obs.data(), last_obs.data(), n);
+    m.forward(last_obs.data(), n, mean.data(), m.last_values.data());
+  }
+  m.global_step += static_cast<int64_t>(n) * T;
+  compute_gae(m.rewards.data(), m.values.data(), m.dones.data(), m.last_values.data(), T, n, c.gamma,
+              c.gae_lambda, m.advantages.data(), m.returns.data());
+  st.rollout_seconds = seconds_since(t_rollout);
+
+  // ---- Update: minibatch epochs of the clipped objective.
+  const auto t_update = Clock::now();
+  const int64_t B = static_cast<int64_t>(n) * T;
+  const torch::Tensor b_obs = as_tensor(m.obs.data(), {B, d});
+  const torch::Tensor b_actions = as_tensor(m.actions.data(), {B, A});
+  const torch::Tensor b_logprobs = as_tensor(m.logprobs.data(), {B});
+  const torch::Tensor b_advantages = as_tensor(m.advantages.data(), {B});
+  const torch::Tensor b_returns = as_tensor(m.returns.data(), {B});
+  const torch::Tensor b_values = as_tensor(m.values.data(), {B});
+  const int64_t mb_size = B / c.num_minibatches;
+  std::vector<int64_t> order(B);
+  std::iota(order.begin(), order.end(), 0);
+  double sum_pl = 0, sum_vl = 0, sum_kl = 0, sum_cf = 0, sum_ent = 0;
+  int updates = 0;
+  for (int epoch = 0; epoch < c.update_epochs; ++epoch) {
+    std::shuffle(order.begin(), order.end(), m.rng);
+    double epoch_kl = 0;
+    int epoch_updates = 0;
+    for (int mb = 0; mb < c.num_minibatches; ++mb) {
+      const torch::Tensor idx = torch::from_blob(order.data() + mb * mb_size, {mb_size}, torch::kInt64);
+      const torch::Tensor mb_obs = b_obs.index_select(0, idx);
+      const torch::Tensor new_mean = m.agent->mean(mb_obs);
+      const torch::Tensor new_logprob = gaussian_log_prob(b_actions.index_select(0, idx), new_mean, m.agent->log_std);
+      const torch::Tensor entropy = gaussian_entropy(m.agent->log_std);
+      torch::Tensor mb_adv = b_advantages.index_select(0, idx);
+      if (c.norm_adv) mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8);
+
+      const SurrogateTerms pg = clipped_surrogate(new_logprob, b_logprobs.index_select(0, idx), mb_adv, c.clip_coef);
+      const torch::Tensor new_value = m.agent->value(mb_obs);
+      const torch::Tensor v_loss = value_loss(new_value, b_values.index_select(0, idx),
+                                              b_returns.index_select(0, idx), c.clip_coef, c.clip_vloss);
+      const torch::Tensor loss = pg.loss - c.ent_coef * entropy + c.vf_coef * v_loss;
+
+      m.optimizer->zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(m.agent->parameters(), c.max_grad_norm);
+      m.optimizer->step();
+
+      sum_pl += pg.loss.item<double>();
+      sum_vl += v_loss.item<double>();
+      sum_ent += entropy.item<double>();
+      sum_kl += pg.approx_kl;
+      sum_cf += pg.clip_fraction;
+      epoch_kl += pg.approx_kl;
+      ++updates;
+      ++epoch_updates;
+    }
+    if (c.target_kl > 0 && epoch_kl / epoch_updates > c.target_kl) break;
+  }
+  st.update_seconds = seconds_since(t_update);
+
+  // Explained variance of the value predictions (how much of the return the critic accounts for).
+  {
+    double mr = 0, mdiff = 0;
+    for (int64_t k = 0; k < B; ++k) mr += m.returns[k], mdiff += m.returns[k] - m.values[k];
+    mr /= B, mdiff /= B;
+    double vr = 0, vdiff = 0;
+    for (int64_t k = 0; k < B; ++k) {
+      vr += (m.returns[k] - mr) * (m.returns[k] - mr);
+      const double e = m.returns[k] - m.values[k] - mdiff;
+      vdiff += e * e;
+    }
+    st.explained_variance = vr > 0 ? 1.0 - vdiff / vr : 0.0;
+  }
+
+  m.iteration += 1;
+  m.wall += st.rollout_seconds + st.update_seconds;
+  st.iteration = m.iteration;
+  st.steps = m.global_step;
+  st.wall_seconds = m.wall;
+  if (st.episodes > 0) {
+    st.mean_return = sum_return / st.episodes;
+    st.mean_length = sum_length / st.episodes;
+    st.success_ratio = static_cast<double>(successes) / st.episodes;
+  }
+  st.policy_loss = sum_pl / updates;
+  st.value_loss = sum_vl / updates;
+  st.entropy = sum_ent / updates;
+  st.approx_kl = sum_kl / updates;
+  st.clip_fraction = sum_cf / updates;
+  m.env->end_iteration(st.success_ratio);
+  st.level = m.env->level();
+  return st;
+}
+
+void Trainer::act_mean(const float* obs, int n, float* actions) const {
+  std::vector<float> x(static_cast<size_t>(n) * impl_->d);
+  impl_->norm.normalize(obs, x.data(), n);
+  impl_->forward(x.data(), n, actions, nullptr);
+}
+
+onnx_policy::PolicyWeights Trainer::policy_weights() const {
+  const Impl& m = *impl_;
+  onnx_policy::PolicyWeights w;
+  w.obs_mean.assign(m.norm.mean.begin(), m.norm.mean.end());
+  w.obs_std = m.norm.stddev();
+  w.obs_clip = m.norm.clip;
+  w.activation = m.cfg.activation;
+  torch::NoGradGuard no_grad;
+  for (const torch::nn::Linear& layer : {m.agent->actor1, m.agent->actor2, m.agent->actor_out}) {
+    onnx_policy::DenseLayer dl;
+    const torch::Tensor weight = layer->weight.contiguous(), bias = layer->bias.contiguous();
+    dl.out = static_cast<int>(weight.size(0));
+    dl.in = static_cast<int>(weight.size(1));
+    dl.weight.assign(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel());
+    dl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
+    w.layers.push_back(std::move(dl));
+  }
+  w.meta.env = m.env->name();
+  w.meta.observation_layout_json = m.env->observation_layout_json();
+  w.meta.action_layout_json = ActionLayout::to_json();
+  w.meta.training_steps = m.global_step;
+  w.meta.seed = m.cfg.seed;
+  return w;
+}
+
+void Trainer::save_checkpoint(const std::string& path) const {
+  const Impl& m = *impl_;
+  torch::serialize::OutputArchive archive, model, optim;
+  m.agent->save(model);
+  m.optimizer->save(optim);
+  archive.write("model", model);
+  archive.write("optimizer", optim);
+  archive.write("obs_mean", doubles_tensor(m.norm.mean));
+  archive.write("obs_var", doubles_tensor(m.norm.var));
+  archive.write("obs_count", doubles_tensor({m.norm.count}));
+  std::ostringstream rng;
+  rng << m.rng;
+  archive.write("rng", bytes_tensor(rng.str()));
+  archive.write("config", bytes_tensor(to_json(m.cfg)));
+  archive.write("iteration", torch::tensor(static_cast<int64_t>(m.iteration)));
+  archive.write("global_step", torch::tensor(m.global_step));
+  archive.write("wall_seconds", doubles_tensor({m.wall}));
+  archive.write("level", torch::tensor(static_cast<int64_t>(m.env->level())));
+  // Write then rename, so an interrupted save never leaves a half checkpoint behind.
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write checkpoint " + path);
+}
+
+PpoConfig Trainer::checkpoint_config(const std::string& path) {
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    return config_from_json(tensor_bytes(read(archive, "config")));
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("checkpoint " + path + " is unreadable: " + e.what_without_backtrace());
+  }
+}
+
+void Trainer::load_checkpoint(const std::string& path) {
+  Impl& m = *impl_;
+  try {
+    torch::serialize::InputArchive archive, model, optim;
+    archive.load_from(path);
+    torch::Tensor t;
+    t = read(archive, "config");
+    PpoConfig saved = config_from_json(tensor_bytes(t));
+    saved.total_steps = m.cfg.total_steps;  // a resume may extend the run
+    saved.checkpoint_every = m.cfg.checkpoint_every;
+    if (to_json(saved) != to_json(m.cfg))
+      throw std::runtime_error("checkpoint " + path + " was trained with a different config:\n" + to_json(saved));
+    archive.read("model", model);
+    m.agent->load(model);
+    archive.read("optimizer", optim);
+    m.optimizer->load(optim);
+    t = read(archive, "obs_mean");
+    m.norm.mean = tensor_doubles(t);
+    t = read(archive, "obs_var");
+    m.norm.var = tensor_doubles(t);
+    t = read(archive, "obs_count");
+    m.norm.count = tensor_doubles(t).at(0);
+    if (m.norm.dims() != m.d) throw std::runtime_error("checkpoint " + path + ": observation size differs");
+    t = read(archive, "rng");
+    std::istringstream rng(tensor_bytes(t));
+    rng >> m.rng;
+    t = read(archive, "iteration");
+    m.iteration = static_cast<int>(t.item<int64_t>());
+    t = read(archive, "global_step");
+    m.global_step = t.item<int64_t>();
+    t = read(archive, "wall_seconds");
+    m.wall = tensor_doubles(t).at(0);
+    t = read(archive, "level");
+    m.env->set_level(static_cast<int>(t.item<int64_t>()));
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("checkpoint " + path + " is unreadable: " + e.what_without_backtrace());
+  }
+}
+
+const PpoConfig& Trainer::config() const { return impl_->cfg; }
+int Trainer::iteration() const { return impl_->iteration; }
+int64_t Trainer::global_step() const { return impl_->global_step; }
+double Trainer::wall_seconds() const { return impl_->wall; }
+const RunningNorm& Trainer::obs_norm() const { return impl_->norm; }
+BatchEnv& Trainer::env() { return *impl_->env; }
+
+std::vector<float> Trainer::flat_parameters() const {
+  std::vector<float> out;
+  torch::NoGradGuard no_grad;
+  for (const auto& p : impl_->agent->parameters()) {
+    const torch::Tensor c = p.contiguous();
+    out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  }
+  return out;
+}
+
+}  // namespace mmrl::ppo

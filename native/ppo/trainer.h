@@ -1,0 +1,66 @@
+#pragma once
+// PPO trainer (CleanRL's ppo_continuous_action.py structure): each iteration restarts the
+// envs from a seed derived from (seed, iteration), collects rollout_steps x num_envs steps
+// with the Gaussian policy, computes GAE, and runs minibatch epochs of the clipped objective.
+// libtorch stays inside trainer.cpp (pimpl).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "native/onnx/policy_weights.h"
+#include "native/ppo/batch_env.h"
+#include "native/ppo/ppo_config.h"
+#include "native/ppo/running_norm.h"
+
+namespace mmrl::ppo {
+
+struct IterationStats {
+  int iteration = 0;            // 1-based count of finished iterations
+  int64_t steps = 0;            // env steps so far
+  double wall_seconds = 0;      // training time so far (rollout + update; evaluation excluded)
+  double rollout_seconds = 0, update_seconds = 0;  // this iteration
+  int episodes = 0;             // episodes that ended inside this iteration's rollout
+  double mean_return = 0, success_ratio = 0, mean_length = 0;
+  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0;
+  double explained_variance = 0, learning_rate = 0;
+  int level = 0;                // curriculum level (obstacles)
+  int invalid_actions = 0;
+};
+
+class Trainer {
+ public:
+  Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  bool finished() const;         // reached total_steps
+  IterationStats iterate();      // one rollout + update
+
+  // Deterministic policy: action mean for raw observations (normalized with the current stats).
+  void act_mean(const float* obs, int n, float* actions) const;
+  onnx_policy::PolicyWeights policy_weights() const;  // metadata left for the caller
+
+  // Checkpoint: weights, optimizer, normalizer, sampling RNG, counters, curriculum level, config.
+  void save_checkpoint(const std::string& path) const;
+  void load_checkpoint(const std::string& path);      // config must match (except total_steps)
+  static PpoConfig checkpoint_config(const std::string& path);
+
+  const PpoConfig& config() const;
+  int iteration() const;
+  int64_t global_step() const;
+  double wall_seconds() const;
+  const RunningNorm& obs_norm() const;
+  BatchEnv& env();
+  // Every trainable number, flattened (tests compare runs exactly).
+  std::vector<float> flat_parameters() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Seed of iteration k's episodes (splitmix of seed and k).
+uint64_t iteration_seed(uint64_t seed, int iteration);
+
+}  // namespace mmrl::ppo

@@ -1,0 +1,129 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <nlohmann/json.hpp>
+#include <onnx/checker.h>
+#include <onnx/onnx_pb.h>
+
+#include "native/onnx/onnx_export.h"
+#include "native/onnx/onnx_policy.h"
+#include "native/ppo/trainer.h"
+#include "toy_env.h"
+
+using namespace mmrl;
+
+namespace {
+
+// A briefly trained toy policy, so weights and normalizer are not at their initial values.
+std::unique_ptr<ppo::Trainer> trained(const std::string& activation) {
+  ppo::PpoConfig c;
+  c.num_envs = 8;
+  c.rollout_steps = 20;
+  c.hidden = 24;
+  c.total_steps = 8 * 20 * 2;
+  c.threads = 1;
+  c.activation = activation;
+  auto t = std::make_unique<ppo::Trainer>(c, std::make_unique<test::ToyGoalEnv>(c.num_envs));
+  while (!t->finished()) t->iterate();
+  return t;
+}
+
+onnx_policy::PolicyWeights weights_of(const ppo::Trainer& t) {
+  onnx_policy::PolicyWeights w = t.policy_weights();
+  w.meta.database_id = 0x0123456789abcdefull;
+  w.meta.command_line = "test";
+  return w;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST_CASE("exported ONNX passes the checker and runs like the torch actor", "[onnx]") {
+  for (const std::string activation : {"tanh", "relu"}) {
+    const auto t = trained(activation);
+    const std::string path = "onnx_test_policy_" + activation + ".onnx";
+    onnx_policy::export_onnx(weights_of(*t), path);
+    ::onnx::checker::check_model(path);
+
+    const auto policy = onnx_policy::OnnxPolicy::load(path);
+    REQUIRE(policy.observation_size() == 4);
+    REQUIRE(policy.action_size() == 12);
+    CHECK(policy.metadata().env == "toy");
+    CHECK(policy.metadata().database_id == 0x0123456789abcdefull);
+    CHECK(policy.metadata().training_steps == t->global_step());
+
+    const int n = 1000;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<float> nd(0.0f, 2.0f);
+    std::vector<float> obs(n * 4), a_onnx(n * 12), a_torch(n * 12);
+    for (float& v : obs) v = nd(rng);
+    policy.run(obs.data(), n, a_onnx.data());
+    t->act_mean(obs.data(), n, a_torch.data());
+    float worst = 0;
+    for (int k = 0; k < n * 12; ++k) worst = std::max(worst, std::abs(a_onnx[k] - a_torch[k]));
+    INFO(activation << " max |onnx - torch| = " << worst);
+    CHECK(worst <= 1e-5f);
+    std::remove(path.c_str());
+  }
+}
+
+TEST_CASE("corrupt or mismatched ONNX files are refused with a reason", "[onnx]") {
+  const auto t = trained("tanh");
+  const std::string path = "onnx_test_refuse.onnx";
+  onnx_policy::export_onnx(weights_of(*t), path);
+  const std::string good = read_bytes(path);
+  std::remove(path.c_str());
+
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes("garbage bytes"), Catch::Contains("not a valid ONNX file"));
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(good.substr(0, good.size() / 2)), Catch::Contains("ONNX"));
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::load("does_not_exist.onnx"), Catch::Contains("cannot open"));
+
+  const auto policy = onnx_policy::OnnxPolicy::from_bytes(good);
+  const std::string layout = t->policy_weights().meta.observation_layout_json;
+  CHECK_NOTHROW(policy.check_compatible("toy", layout, 0x0123456789abcdefull));
+  CHECK_THROWS_WITH(policy.check_compatible("toy", layout, 42), Catch::Contains("database id differs"));
+  CHECK_THROWS_WITH(policy.check_compatible("plane", layout, 0x0123456789abcdefull), Catch::Contains("env"));
+  CHECK_THROWS_WITH(policy.check_compatible("toy", "{}", 0x0123456789abcdefull), Catch::Contains("observation layout"));
+
+  // An ONNX model without mmrl metadata is not a policy.
+  onnx_policy::PolicyWeights w = weights_of(*t);
+  ::onnx::ModelProto model;
+  onnx_policy::build_model(w, model);
+  model.clear_metadata_props();
+  std::string bare;
+  model.SerializeToString(&bare);
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(bare), Catch::Contains("missing metadata"));
+
+  // Unsupported ops are named.
+  onnx_policy::build_model(w, model);
+  model.mutable_graph()->mutable_node(2)->set_op_type("Softmax");
+  std::string softmax;
+  model.SerializeToString(&softmax);
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(softmax), Catch::Contains("Softmax"));
+}
+
+TEST_CASE("parity fixture holds observations and the evaluator's actions", "[onnx]") {
+  const auto t = trained("tanh");
+  const std::string path = "onnx_test_fixture.onnx", fixture = "onnx_test_fixture.json";
+  onnx_policy::export_onnx(weights_of(*t), path);
+  const auto policy = onnx_policy::OnnxPolicy::load(path);
+  onnx_policy::write_parity_fixture(policy, path, fixture, 50, 3);
+  const auto j = nlohmann::json::parse(read_bytes(fixture));
+  const auto obs = j.at("observations").get<std::vector<float>>();
+  const auto actions = j.at("actions").get<std::vector<float>>();
+  REQUIRE(j.at("count") == 50);
+  REQUIRE(obs.size() == 50 * 4);
+  REQUIRE(actions.size() == 50 * 12);
+  std::vector<float> again(actions.size());
+  policy.run(obs.data(), 50, again.data());
+  for (size_t k = 0; k < again.size(); ++k) CHECK(again[k] == Approx(actions[k]).margin(1e-6));
+  std::remove(path.c_str());
+  std::remove(fixture.c_str());
+}

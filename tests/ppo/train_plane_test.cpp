@@ -1,0 +1,37 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "native/ppo/evaluate.h"
+#include "native/ppo/task_env.h"
+#include "native/ppo/trainer.h"
+#include "shared/db/database_sources.h"
+
+using namespace mmrl;
+
+TEST_CASE("a short PPO run on the plane task beats a random policy by far", "[ppo][train][plane]") {
+  const Database db = build_default_database(7, 1.0, true);  // small: the test stays fast
+  const SearchIndex index(db);
+  ppo::PpoConfig c;
+  c.num_envs = 32;
+  c.rollout_steps = 32;
+  c.total_steps = 32 * 32 * 16;
+  c.threads = 1;
+  c.seed = 3;
+  ppo::Trainer trainer(c, ppo::make_task_batch("plane", db, index, c.num_envs));
+  while (!trainer.finished()) trainer.iterate();
+
+  auto eval_env = ppo::make_task_batch("plane", db, index, 50);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<float> nd(0.0f, 1.0f);
+  const ppo::EvalResult random = ppo::evaluate(*eval_env, [&](ppo::BatchEnv&, const float*, int n, float* a) {
+    for (int k = 0; k < n * 12; ++k) a[k] = nd(rng);
+  }, 77, eval_env->step_seconds());
+  const ppo::EvalResult trained = ppo::evaluate(*eval_env, [&](ppo::BatchEnv&, const float* obs, int n, float* a) {
+    trainer.act_mean(obs, n, a);
+  }, 77, eval_env->step_seconds());
+  INFO("random: success " << random.success_ratio << " return " << random.mean_return << "; trained: success "
+                          << trained.success_ratio << " return " << trained.mean_return);
+  CHECK(trained.success_ratio >= random.success_ratio + 0.4);
+  CHECK(trained.mean_return > 2 * random.mean_return);
+}
