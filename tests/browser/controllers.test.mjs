@@ -6,17 +6,18 @@ import { launch, openPage, waitReady } from './helpers.mjs';
 import { linearPolicyOnnx } from './onnx_writer.mjs';
 
 let env, obsSize = 0;
+const routes = {};
 before(async () => {
+  env = await launch({ routes });
   // The observation size comes from the page itself (a page without a policy reports it).
-  const probe = await launch();
-  const { page } = await openPage(probe);
+  const { page } = await openPage(env);
   await waitReady(page);
   obsSize = await page.evaluate(() => window.__mmrl.observationSize());
-  await probe.close();
+  await page.close();
   // A deterministic small policy: a bias that asks for walking forward, plus a little of the observation.
   const W = Float32Array.from({ length: obsSize * 12 }, (_, i) => Math.sin(i * 1.7) * 0.05);
   const b = Float32Array.from([0, 0.3, 0, 0.6, 0, 0.9, 0, 1, 0, 1, 0, 1]);
-  env = await launch({ routes: { '/test/linear.onnx': linearPolicyOnnx(obsSize, W, b) } });
+  routes['/test/linear.onnx'] = linearPolicyOnnx(obsSize, W, b);  // the server reads routes per request
 });
 after(async () => { await env?.close(); });
 
