@@ -4,16 +4,15 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "shared/synth/synthesizer.h"
-
 namespace mmrl {
 
 namespace {
 
 bool same_hierarchy(const Skeleton& a, const Skeleton& b) { return a.names == b.names && a.parents == b.parents; }
 
-// Appends an imported clip to a motion, checking it shares the motion's skeleton.
-void add_clip(Motion& motion, RoleMap& roles, ImportedClip&& imported, const std::string& source) {
+}  // namespace
+
+void add_imported_clip(Motion& motion, RoleMap& roles, ImportedClip&& imported, const std::string& source) {
   if (motion.clips.empty()) {
     motion.skeleton = imported.skeleton;
     roles = imported.roles;
@@ -24,8 +23,6 @@ void add_clip(Motion& motion, RoleMap& roles, ImportedClip&& imported, const std
   }
   motion.clips.push_back(std::move(imported.clip));
 }
-
-}  // namespace
 
 std::vector<std::string> expand_bvh_paths(const std::vector<std::string>& paths) {
   namespace fs = std::filesystem;
@@ -56,24 +53,7 @@ Database build_database_from_bvh(const std::vector<std::string>& paths, const Im
                                  const DatabaseBuildOptions& options) {
   Motion motion;
   RoleMap roles;
-  for (const std::string& path : expand_bvh_paths(paths)) add_clip(motion, roles, import_bvh_file(path, import_options), path);
-  return build_database(motion, roles, options);
-}
-
-Database build_default_database(uint64_t seed, double minutes, bool mirror) {
-  if (!(minutes > 0.0)) throw std::invalid_argument("build_default_database: minutes must be > 0");
-  SynthOptions so;
-  so.seed = seed;
-  so.minutes = minutes;
-  Motion motion;
-  RoleMap roles;
-  for (SynthClip& c : synthesize_locomotion(so)) {
-    ImportOptions io;
-    io.scale = 1.0 / kSynthBvhScale;  // known units: no need to infer them
-    add_clip(motion, roles, import_bvh(c.bvh, c.name, io), c.name);
-  }
-  DatabaseBuildOptions options;
-  options.mirror = mirror;
+  for (const std::string& path : expand_bvh_paths(paths)) add_imported_clip(motion, roles, import_bvh_file(path, import_options), path);
   return build_database(motion, roles, options);
 }
 

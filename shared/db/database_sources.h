@@ -1,16 +1,39 @@
 #pragma once
 // Where databases come from, shared by the CLI, the tests and the WASM build.
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "shared/bvh/bvh_import.h"
 #include "shared/db/database.h"
+#include "shared/synth/synthesizer.h"
 
 namespace mmrl {
 
+// Appends an imported clip to a motion (the first one sets the skeleton and roles); throws when
+// its skeleton's joint names/parents differ from the motion's. `source` names it in the message.
+void add_imported_clip(Motion& motion, RoleMap& roles, ImportedClip&& imported, const std::string& source);
+
 // The default data: synthesized locomotion (seed, minutes) -> import -> build.
-Database build_default_database(uint64_t seed, double minutes, bool mirror);
+// Inline on purpose: mmrl_db links only mmrl_bvh (shared/CMakeLists.txt), so the call into
+// mmrl_synth is compiled into the caller, whose link line has mmrl_synth after its objects.
+inline Database build_default_database(uint64_t seed, double minutes, bool mirror) {
+  if (!(minutes > 0.0)) throw std::invalid_argument("build_default_database: minutes must be > 0");
+  SynthOptions so;
+  so.seed = seed;
+  so.minutes = minutes;
+  Motion motion;
+  RoleMap roles;
+  for (SynthClip& c : synthesize_locomotion(so)) {
+    ImportOptions io;
+    io.scale = 1.0 / kSynthBvhScale;  // known units: no need to infer them
+    add_imported_clip(motion, roles, import_bvh(c.bvh, c.name, io), c.name);
+  }
+  DatabaseBuildOptions options;
+  options.mirror = mirror;
+  return build_database(motion, roles, options);
+}
 
 // Real BVH: files, or directories (their *.bvh, sorted by name). All must share one skeleton
 // (same joint names and parents); the first file's offsets and roles are used.
