@@ -1,17 +1,26 @@
 // Benchmark (prints figures, asserts nothing): start-up time, download size, fps and per-frame costs
 // of the built page in headless chromium (SwiftShader: software GL, so fps is a lower bound).
 // `npm run build:web && node tests/browser/bench_page.mjs`
-import { launch, openPage, waitReady } from './helpers.mjs';
+import { launch, waitReady } from './helpers.mjs';
+import { linearPolicyOnnx } from './onnx_writer.mjs';
 
-const env = await launch();
+// The RL cases use a small linear ONNX policy (a stand-in for the trained MLP when none ships).
+const routes = {};
+const env = await launch({ routes });
 const report = {};
-for (const mode of ['plane', 'crowd', 'obstacles']) {
+for (const run of ['plane', 'crowd', 'plane+rl', 'crowd+rl', 'obstacles']) {
+  const [mode, rl] = run.split('+');
+  const query = [process.env.MMRL_TEST_QUERY, rl ? 'policy=bench/linear.onnx' : ''].filter(Boolean).join('&');
   const page = await env.browser.newPage({ viewport: { width: 1280, height: 720 } });
   let bytes = 0;
   page.on('response', async (r) => { try { bytes += (await r.body()).length; } catch { /* none */ } });
   const t0 = Date.now();
-  await page.goto(env.server.url + (process.env.MMRL_TEST_QUERY ? `?${process.env.MMRL_TEST_QUERY}` : ''));
+  await page.goto(env.server.url + (query ? `?${query}` : ''));
   await waitReady(page, 60000);
+  if (!routes['/bench/linear.onnx']) {
+    const n = await page.evaluate(() => window.__mmrl.observationSize());
+    routes['/bench/linear.onnx'] = linearPolicyOnnx(n, new Float32Array(n * 12).fill(0.01), Float32Array.from([0, 0.3, 0, 0.6, 0, 0.9, 0, 1, 0, 1, 0, 1]));
+  }
   const wallReady = Date.now() - t0;
   if (mode === 'obstacles' && !(await page.evaluate(() => window.__mmrl.obstaclesAvailable()))) { report.obstacles = 'not in this wasm build'; await page.close(); continue; }
   if (mode !== 'plane') await page.evaluate((m) => window.__mmrl.setMode(m), mode);
@@ -28,7 +37,7 @@ for (const mode of ['plane', 'crowd', 'obstacles']) {
     }
     requestAnimationFrame(sample);
   }));
-  report[mode] = { wallReadyMs: wallReady, downloadMB: +(bytes / 1e6).toFixed(2), fps: +r.fps.toFixed(1),
+  report[run] = { wallReadyMs: wallReady, downloadMB: +(bytes / 1e6).toFixed(2), fps: +r.fps.toFixed(1),
     simMsPerFrame: +r.simMsPerFrame.toFixed(2), drawMsPerFrame: +r.drawMsPerFrame.toFixed(2),
     usPerSearch: +r.usPerSearch.toFixed(1), msPerPolicyRun: +r.msPerPolicyRun.toFixed(3),
     pageInteractiveMs: Math.round(r.timings.interactiveMs), databaseMs: Math.round(r.timings.databaseMs), agents: r.timings.agents };

@@ -137,11 +137,13 @@ function setTarget(x, z) {
   marker.set(x, z);
 }
 
-let last = performance.now(), fps = 60, flashUntil = 0;
+let last = performance.now(), fps = 0, flashUntil = 0, fpsFrames = 0, fpsStart = performance.now();
 async function tick(now) {
   const dt = Math.min((now - last) / 1000, 0.1);  // a long gap (tab switch, debugger) is not simulated
   last = now;
-  fps += (1 / Math.max(dt, 1e-3) - fps) * 0.05;
+  // Frames counted over 1 s windows (an average of 1/dt would overstate a jerky frame rate).
+  fpsFrames++;
+  if (now - fpsStart >= 1000) { fps = (fpsFrames * 1000) / (now - fpsStart); fpsFrames = 0; fpsStart = now; }
   try {
     if (!document.hidden && !settings.paused) {
       const t0 = performance.now();

@@ -113,7 +113,8 @@ export class World {
       a.traj = Float32Array.from(a.ch.trajectoryWorld(a.action));
       this._afterStep(a);
     });
-    this.searchMicros = us / n;
+    // Timers are coarse in browsers (often 0.1 ms): show a running average.
+    this.searchMicros += (us / n - this.searchMicros) * (this.searchMicros ? 0.1 : 1);
   }
 
   _afterStep(a) {
