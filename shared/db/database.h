@@ -61,6 +61,7 @@ struct DatabaseBuildOptions {
   float facing_smoothing_seconds = 0.5f; // Gaussian smoothing of the facing (removes the pelvis' stride sway)
   float contact_height = 0.08f;          // m above the lowest foot height
   float contact_speed = 0.25f;           // m/s
+  float contact_filter_seconds = 0.15f;  // median filter over the labels (removes mocap-jitter flicker)
 };
 
 // Builds from imported/synthesized motion (all clips on one skeleton with roles).

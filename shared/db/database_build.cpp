@@ -119,7 +119,7 @@ void append_clip(Database& db, const Skeleton& src, const RoleMap& roles, const 
   }
   auto c = compute_contacts(foot_points(P, F, SJ, roles.left_foot, roles.left_toe),
                             foot_points(P, F, SJ, roles.right_foot, roles.right_toe), clip.fps, o.contact_height,
-                            o.contact_speed);
+                            o.contact_speed, 2 * static_cast<int>(std::lround(0.5f * o.contact_filter_seconds * clip.fps)) + 1);
   db.contacts.insert(db.contacts.end(), c.begin(), c.end());
   db.frames += F;
   (void)J;

@@ -137,8 +137,13 @@ TEST_CASE("cmu16 walks alternate their feet", "[realdata][db]") {
     return;
   }
   const Database& db = cmu16_db();
+  int walks = 0;
   for (const auto& [name, take] : read_manifest()) {
-    if (take.description.rfind("walk", 0) != 0) continue;
+    // Straight walks and veers. The 90-degree turns pivot on a foot that slides ~0.3 m/s in the
+    // capture itself, above the contact speed threshold, so their contacts legitimately drop out.
+    const std::string& d = take.description;
+    if (d.rfind("walk", 0) != 0 || d.find("90-degree") != std::string::npos) continue;
+    ++walks;
     const int c = clip_index(db, name);
     // Single-support phases in order (each contiguous run of one foot alone on the ground).
     std::vector<int> phases;
@@ -155,4 +160,5 @@ TEST_CASE("cmu16 walks alternate their feet", "[realdata][db]") {
     for (size_t i = 1; i < phases.size(); ++i) repeats += phases[i] == phases[i - 1];
     CHECK(repeats == 0);
   }
+  CHECK(walks >= 12);
 }
