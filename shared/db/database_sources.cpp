@@ -1,6 +1,7 @@
 #include "shared/db/database_sources.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
@@ -33,7 +34,7 @@ std::vector<std::string> expand_bvh_paths(const std::vector<std::string>& paths)
       std::vector<std::string> found;
       for (const auto& e : fs::directory_iterator(p)) {
         std::string ext = e.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
         if (e.is_regular_file() && ext == ".bvh") found.push_back(e.path().string());
       }
       std::sort(found.begin(), found.end());

@@ -73,12 +73,13 @@ DatabaseStats compute_database_stats(const Database& db) {
 }
 
 float clip_heading_change(const Database& db, int clip) {
+  constexpr double kPi = 3.14159265358979323846;  // M_PI is not standard C++ (WASM builds)
   const int a = db.range_starts.at(clip), b = db.range_stops.at(clip);
   double total = 0;
   for (int f = a + 1; f < b; ++f) {
     double d = heading_of(db.root_rotations[f]) - heading_of(db.root_rotations[f - 1]);
-    while (d > M_PI) d -= 2 * M_PI;
-    while (d < -M_PI) d += 2 * M_PI;
+    while (d > kPi) d -= 2 * kPi;
+    while (d < -kPi) d += 2 * kPi;
     total += d;
   }
   return static_cast<float>(total);
