@@ -78,10 +78,10 @@ void bench_env(const Options& o) {
   mmrl::Database db = o.db_path.empty() ? mmrl::build_default_database(o.seed, o.minutes, true)
                                         : mmrl::load_database(o.db_path);
   mmrl::SearchIndex index(db);
+  char source[64];
+  std::snprintf(source, sizeof(source), "%.1f min synthesized, mirrored", o.minutes);
   std::printf("database: %d frames (%s), built/loaded with index in %.1f s\n", db.frames,
-              o.db_path.empty() ? (std::to_string(o.minutes) + " min synthesized, mirrored").c_str()
-                                : o.db_path.c_str(),
-              seconds_since(b0));
+              o.db_path.empty() ? source : o.db_path.c_str(), seconds_since(b0));
   std::printf("plane envs: %d, vec steps: %d, step 0.2 s, fast path, 1 search thread\n", o.envs, o.steps);
 
   std::mt19937_64 rng(o.seed);
