@@ -44,9 +44,9 @@ export function createScene(container) {
   const sun = new THREE.DirectionalLight(0xfff4e0, 2.6);
   sun.position.set(4, 9, -3);
   sun.castShadow = true;
-  sun.shadow.mapSize.set(2048, 2048);
+  sun.shadow.mapSize.set(1024, 1024);  // software GL (SwiftShader) pays per shadow texel
   const s = sun.shadow.camera;
-  s.left = -8; s.right = 8; s.top = 8; s.bottom = -8; s.near = 0.5; s.far = 30;
+  s.left = -6; s.right = 6; s.top = 6; s.bottom = -6; s.near = 0.5; s.far = 30;
   sun.shadow.bias = -0.0005;
   sun.shadow.radius = 4;
   scene.add(sun, sun.target);
