@@ -2,7 +2,7 @@
 mmrl_add_module(anim)
 mmrl_add_module(bvh DEPS mmrl_anim)
 mmrl_add_module(synth DEPS mmrl_bvh)
-mmrl_add_module(db DEPS mmrl_bvh)
+mmrl_add_module(db DEPS mmrl_synth)
 mmrl_add_module(search DEPS mmrl_db)
 mmrl_add_module(matcher DEPS mmrl_search)
 mmrl_add_module(env DEPS mmrl_matcher)
