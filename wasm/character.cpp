@@ -19,7 +19,16 @@ Character::Character(std::shared_ptr<const Database> db, std::shared_ptr<const S
     plane_ = env.get();
     env_ = std::move(env);
   } else if (mode == "obstacles") {
-    throw std::invalid_argument("Character: the obstacle task is not in this build yet");
+#ifdef MMRL_HAS_OBSTACLE_ENV
+    ObstacleEnvConfig config;
+    config.matcher.full_pose = true;
+    config.matcher.search_interval = 0.0f;
+    auto env = std::make_unique<ObstacleEnv>(*db_, *index_, config);
+    obstacle_ = env.get();
+    env_ = std::move(env);
+#else
+    throw std::invalid_argument("Character: the obstacle task is not in this build");
+#endif
   } else {
     throw std::invalid_argument("Character: mode must be 'plane' or 'obstacles', got '" + mode + "'");
   }
@@ -33,12 +42,30 @@ void Character::reset(uint64_t seed) {
   if (!env_->target(goal_)) goal_ = Vec3::Zero();
   steps_ = 0;
   last_search_us_ = 0.0;
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  update_obstacles();
+#endif
 }
+
+#ifdef MMRL_HAS_OBSTACLE_ENV
+void Character::update_obstacles() {
+  obstacles_.clear();
+  if (!obstacle_) return;
+  for (const Obstacle& o : obstacle_->obstacles()) {
+    obstacles_.push_back(o.position.x());
+    obstacles_.push_back(o.position.y());
+    obstacles_.push_back(o.radius);
+  }
+}
+#endif
 
 void Character::set_goal(float x, float z) {
   if (!std::isfinite(x) || !std::isfinite(z)) throw std::invalid_argument("setGoal: x and z must be finite");
   goal_ = Vec3(x, 0.0f, z);
   if (plane_) plane_->set_goal(goal_);
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  if (obstacle_) obstacle_->set_goal(goal_);
+#endif
 }
 
 const std::vector<float>& Character::observe() {
@@ -69,6 +96,14 @@ void Character::baseline_action(float* out12) const { mmrl::baseline_action(matc
 void Character::advance(float dt) {
   if (!(dt >= 0.0f) || dt > 1.0f) throw std::invalid_argument("advance: dt must be in [0, 1] seconds");
   env_->matcher().advance(dt);
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  if (obstacle_ && dt > 0.0f) {  // obstacles drift in render time as they do per played frame in training
+    std::vector<Obstacle> moved = obstacle_->obstacles();
+    move_obstacles(moved, obstacle_->config().field.arena, dt);
+    obstacle_->set_scene(std::move(moved), goal_);
+    update_obstacles();
+  }
+#endif
 }
 
 void Character::trajectory_world(const float* action12, float* out12) const {
@@ -91,11 +126,21 @@ Character::Status Character::status() const {
     s.success = goal_distance() < plane_->config().success_radius;
     s.timeout = steps_ >= plane_->config().max_steps;
   }
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  if (obstacle_) {
+    s.collision = obstacle_->colliding();
+    s.success = !s.collision && goal_distance() < obstacle_->config().success_radius;
+    s.timeout = steps_ >= obstacle_->config().max_steps;
+  }
+#endif
   return s;
 }
 
 void Character::set_level(int level) {
   if (level < 0) throw std::invalid_argument("setLevel: level must be >= 0");
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  if (obstacle_) obstacle_->set_level(level);  // throws outside the curriculum's levels
+#endif
   // The plane task has no levels.
 }
 

@@ -12,6 +12,10 @@
 #include "shared/env/baseline.h"
 #include "shared/env/env.h"
 #include "shared/env/plane_env.h"
+#if __has_include("shared/env/obstacle_env.h")
+#include "shared/env/obstacle_env.h"
+#define MMRL_HAS_OBSTACLE_ENV 1
+#endif
 
 namespace mmrl {
 
@@ -47,7 +51,7 @@ class Character {
   Vec3 goal() const { return goal_; }
   Status status() const;
   const std::vector<float>& obstacles() const { return obstacles_; }  // n*3: x, z, radius
-  void set_level(int level);
+  void set_level(int level);  // obstacle task: curriculum level, applies from the next reset
   double last_search_micros() const { return last_search_us_; }
   const std::string& mode() const { return mode_; }
 
@@ -57,6 +61,10 @@ class Character {
   std::string mode_;
   std::unique_ptr<Env> env_;
   PlaneEnv* plane_ = nullptr;
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  ObstacleEnv* obstacle_ = nullptr;
+  void update_obstacles();
+#endif
   Vec3 goal_ = Vec3::Zero();
   std::vector<float> obs_;
   std::vector<float> obstacles_;

@@ -96,3 +96,23 @@ test('reset with the same seed restarts the same episode', () => {
   assert.deepEqual(Array.from(a.observe()), Array.from(b.observe()));
   a.delete(); b.delete();
 });
+
+test('the obstacle task shows drifting discs and its sensor in the observation', () => {
+  const ch = new M.Character(db, index, 'obstacles', 6);
+  assert.equal(ch.mode(), 'obstacles');
+  const discs = Array.from(ch.obstacles());
+  assert.ok(discs.length > 0 && discs.length % 3 === 0);
+  for (let i = 0; i < discs.length; i += 3) assert.ok(discs[i + 2] > 0 && Number.isFinite(discs[i] + discs[i + 1]));
+  assert.ok(ch.observationSize() > 17, 'c + g + the occupancy sensor');
+  assert.ok(ch.observe().every(Number.isFinite));
+  assert.equal(ch.status().collision, false, 'nothing spawns on the start');
+  ch.advance(0.5);
+  const moved = Array.from(ch.obstacles());
+  assert.equal(moved.length, discs.length);
+  assert.ok(moved.some((v, i) => v !== discs[i]), 'obstacles drift with time');
+  assert.throws(() => ch.setLevel(99), (e) => e instanceof Error && /^mmrl: /.test(e.message));
+  ch.setLevel(0);
+  ch.reset(6);
+  assert.ok(ch.obstacles().length > 0);
+  ch.delete();
+});
