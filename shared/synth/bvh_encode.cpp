@@ -41,7 +41,8 @@ BvhDocument encode_bvh(const Skeleton& skeleton, const BodyFrames& body, double 
     BvhJoint b;
     b.name = skeleton.names[j];
     b.parent = skeleton.parents[j] < 0 ? -1 : doc_index[skeleton.parents[j]];
-    b.offset = skeleton.offsets[j].cast<double>() * kSynthBvhScale;
+    // Skeleton offsets are floats; round to 0.1 mm so the file reads 10, not 10.0000001.
+    b.offset = (skeleton.offsets[j].cast<double>() * kSynthBvhScale * 1e3).array().round() / 1e3;
     if (j == 0)
       b.channels = {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition,
                     BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation};
