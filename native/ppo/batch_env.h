@@ -27,6 +27,14 @@ class BatchEnv {
   // Finished envs restart on their own; obs is then the new episode's first observation.
   virtual void step(const float* actions, float* obs, StepInfo* infos) = 0;
 
+  // The Gaussian policy acts in a unit-scaled space u; the env receives offset + scale * u.
+  // The trajectory features span very different normalized ranges (directions reach about -9..+2),
+  // so exploring with one std around 0 would barely turn the character. The mapping is folded into
+  // the exported network, so the ONNX policy still outputs the 12 normalized trajectory numbers.
+  virtual void action_affine(float* offset, float* scale) const {
+    for (int j = 0; j < action_size(); ++j) offset[j] = 0.0f, scale[j] = 1.0f;
+  }
+
   // Curriculum (obstacle task): level shown in logs, and told each iteration's success ratio.
   virtual int level() const { return 0; }
   virtual void set_level(int) {}

@@ -1,5 +1,6 @@
 #include "native/ppo/task_env.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "shared/env/obstacle_env.h"
@@ -25,6 +26,14 @@ class VecBatch : public BatchEnv {
     return BatchEnv::step_seconds();
   }
   Env* env(int i) override { return vec_ ? &vec_->env(i) : nullptr; }
+  void action_affine(float* offset, float* scale) const override {
+    const Database& db = *index_->database();
+    for (int j = 0; j < action_size(); ++j) {
+      const int k = feature::kTrajectoryBegin + j;
+      offset[j] = 0.0f;  // the database mean: an untrained policy walks the average trajectory
+      scale[j] = std::max(1e-3f, 0.5f * (db.feature_max[k] - db.feature_min[k]));
+    }
+  }
 
   void reset(uint64_t seed, float* obs) override {
     // Fresh envs, so nothing from earlier iterations (matcher timers, step counters) leaks in.
@@ -70,6 +79,7 @@ class CurriculumBatch : public BatchEnv {
   std::string name() const override { return inner_->name(); }
   std::string observation_layout_json() const override { return inner_->observation_layout_json(); }
   Env* env(int i) override { return inner_->env(i); }
+  void action_affine(float* offset, float* scale) const override { inner_->action_affine(offset, scale); }
   void reset(uint64_t seed, float* obs) override { inner_->reset(seed, obs); }
   void step(const float* actions, float* obs, StepInfo* infos) override { inner_->step(actions, obs, infos); }
   int level() const override { return curriculum_->level; }

@@ -72,6 +72,12 @@ struct Trainer::Impl {
   std::vector<float> obs, actions, logprobs, rewards, dones, values;
   std::vector<float> raw_obs, advantages, returns, last_values;
   std::vector<StepInfo> infos;
+  std::vector<float> action_offset, action_scale, env_actions;  // env action = offset + scale * u
+
+  void to_env_actions(const float* u, int rows, float* out) const {
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < A; ++j) out[i * A + j] = action_offset[j] + action_scale[j] * u[i * A + j];
+  }
 
   int num_iterations() const {
     const int64_t b = batch_size(cfg);
@@ -122,6 +128,10 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.raw_obs.resize(static_cast<size_t>(m.n) * m.d);
   m.last_values.resize(m.n);
   m.infos.resize(m.n);
+  m.action_offset.resize(Impl::A);
+  m.action_scale.resize(Impl::A);
+  m.env->action_affine(m.action_offset.data(), m.action_scale.data());
+  m.env_actions.resize(static_cast<size_t>(m.n) * Impl::A);
 }
 
 Trainer::~Trainer() = default;
@@ -175,7 +185,8 @@ IterationStats Trainer::iterate() {
       m.logprobs[static_cast<size_t>(t) * n + i] = logp;
     }
 
-    m.env->step(act_t, m.raw_obs.data(), m.infos.data());
+    m.to_env_actions(act_t, n, m.env_actions.data());
+    m.env->step(m.env_actions.data(), m.raw_obs.data(), m.infos.data());
     for (int i = 0; i < n; ++i) {
       const StepInfo& info = m.infos[i];
       const size_t k = static_cast<size_t>(t) * n + i;
@@ -293,7 +304,9 @@ IterationStats Trainer::iterate() {
 void Trainer::act_mean(const float* obs, int n, float* actions) const {
   std::vector<float> x(static_cast<size_t>(n) * impl_->d);
   impl_->norm.normalize(obs, x.data(), n);
-  impl_->forward(x.data(), n, actions, nullptr);
+  std::vector<float> u(static_cast<size_t>(n) * Impl::A);
+  impl_->forward(x.data(), n, u.data(), nullptr);
+  impl_->to_env_actions(u.data(), n, actions);
 }
 
 onnx_policy::PolicyWeights Trainer::policy_weights() const {
@@ -312,6 +325,12 @@ onnx_policy::PolicyWeights Trainer::policy_weights() const {
     dl.weight.assign(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel());
     dl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
     w.layers.push_back(std::move(dl));
+  }
+  // Fold the action affine into the output layer: the exported graph outputs env actions.
+  onnx_policy::DenseLayer& out = w.layers.back();
+  for (int r = 0; r < out.out; ++r) {
+    for (int c = 0; c < out.in; ++c) out.weight[static_cast<size_t>(r) * out.in + c] *= m.action_scale[r];
+    out.bias[r] = m.action_offset[r] + m.action_scale[r] * out.bias[r];
   }
   w.meta.env = m.env->name();
   w.meta.observation_layout_json = m.env->observation_layout_json();

@@ -13,7 +13,7 @@ struct ObstacleEnvConfig {
   float step_seconds = 0.2f;
   float goal_min_distance = 1.0f;
   float success_radius = 0.5f;
-  float success_bonus = 10.0f;
+  float success_bonus = 100.0f;  // > 2/(1-gamma): per-step reward is up to 2 with the hit term; reaching must pay more than loitering
   int max_steps = 1000;            // timeout at t >= max_steps
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
   float character_radius = 0.3f;   // the character is a disc of this radius for collisions

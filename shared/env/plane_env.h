@@ -19,7 +19,7 @@ struct PlaneEnvConfig {
   float goal_area = 5.0f;          // goal sampled in goal_area x goal_area around the start
   float goal_min_distance = 1.0f;
   float success_radius = 0.5f;
-  float success_bonus = 10.0f;
+  float success_bonus = 50.0f;  // > 1/(1-gamma): reaching must beat hovering near the goal collecting exp(-|g|)
   int max_steps = 200;             // timeout at t >= max_steps
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
   MatcherConfig matcher = plane_env_default_matcher();

@@ -17,6 +17,14 @@ using namespace mmrl;
 
 namespace {
 
+// The toy task with a non-trivial action affine (as the motion tasks have), which export must fold in.
+struct ScaledToyEnv : test::ToyGoalEnv {
+  using ToyGoalEnv::ToyGoalEnv;
+  void action_affine(float* offset, float* scale) const override {
+    for (int j = 0; j < action_size(); ++j) offset[j] = 0.1f * j - 0.3f, scale[j] = 0.5f + 0.7f * j;
+  }
+};
+
 // A briefly trained toy policy, so weights and normalizer are not at their initial values.
 std::unique_ptr<ppo::Trainer> trained(const std::string& activation) {
   ppo::PpoConfig c;
@@ -26,7 +34,7 @@ std::unique_ptr<ppo::Trainer> trained(const std::string& activation) {
   c.total_steps = 8 * 20 * 2;
   c.threads = 1;
   c.activation = activation;
-  auto t = std::make_unique<ppo::Trainer>(c, std::make_unique<test::ToyGoalEnv>(c.num_envs));
+  auto t = std::make_unique<ppo::Trainer>(c, std::make_unique<ScaledToyEnv>(c.num_envs));
   while (!t->finished()) t->iterate();
   return t;
 }
