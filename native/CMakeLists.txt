@@ -19,3 +19,4 @@ target_link_libraries(mmrl_onnx PUBLIC mmrl_core onnx onnx_proto nlohmann_json::
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(mmrl ${cli_srcs})
 target_link_libraries(mmrl PRIVATE mmrl_core mmrl_ppo mmrl_onnx CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(mmrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})  # build/native/mmrl

@@ -8,10 +8,11 @@ PORT=${PORT:-8080}
 
 scripts/setup.sh
 echo "== native build";  scripts/build-native.sh
+mkdir -p build/logs; scripts/make-demo-data.sh
 echo "== wasm build";    scripts/build-wasm.sh
 
 # Scripted walk: the matcher on the synthesized default database, printed.
-build/native/native/mmrl walk --seconds 12
+build/native/mmrl walk --minutes 2
 
 for env in plane obstacles; do
   policy=web/public/policies/$env.onnx

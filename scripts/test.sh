@@ -22,7 +22,7 @@ count_node() {   # node --test TAP summary: "# pass N" / "# fail N"
 }
 
 echo "== native build"
-if scripts/build-native.sh > build/logs/build-native.log 2>&1; then
+if scripts/build-native.sh > build/logs/build-native.log 2>&1 && scripts/make-demo-data.sh; then
   echo "== native tests (ctest)"
   ctest --test-dir build/native --output-on-failure -j"$MMRL_JOBS" 2>&1 | tee build/logs/ctest.log | grep -vE "^\s+(Start|[0-9]+/[0-9]+ Test)" || true
   count_ctest build/logs/ctest.log || broken+=("ctest produced no summary")

@@ -289,8 +289,13 @@ IterationStats Trainer::iterate() {
   if (st.episodes > 0) {
     st.mean_return = sum_return / st.episodes;
     st.mean_length = sum_length / st.episodes;
-    st.success_ratio = static_cast<double>(successes) / st.episodes;
   }
+  // The paper's success ratio: of the episodes collected in this iteration, the share that reached
+  // the target. Episodes cut by the rollout's end were collected too and had not (yet) succeeded;
+  // leaving them out would count only the quick successes.
+  int cut = 0;
+  for (int i = 0; i < n; ++i) cut += ep_length[i] > 0 ? 1 : 0;
+  if (st.episodes + cut > 0) st.success_ratio = static_cast<double>(successes) / (st.episodes + cut);
   st.policy_loss = sum_pl / updates;
   st.value_loss = sum_vl / updates;
   st.entropy = sum_ent / updates;
