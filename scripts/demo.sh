@@ -14,13 +14,13 @@ echo "== wasm build";    scripts/build-wasm.sh
 # Scripted walk: the matcher on the synthesized default database, printed.
 build/native/mmrl walk --minutes 2
 
-for env in plane obstacles; do
-  policy=web/public/policies/$env.onnx
-  if [ ! -f "$policy" ]; then
-    echo "== no $policy: training it (see docs/POLICIES.md)"
-    scripts/train-default-policy.sh "$env"
-  fi
-done
+if [ ! -f web/public/policies/plane.onnx ]; then
+  echo "== no plane policy: training it (about 15 s; see docs/POLICIES.md)"
+  scripts/train-default-policy.sh plane
+fi
+if [ ! -f web/public/policies/obstacles.onnx ]; then
+  echo "== no obstacle policy: the obstacle mode offers the baseline (train one: scripts/train-default-policy.sh obstacles)"
+fi
 
 echo "== web build";     npm run -s build:web
 echo "== serving"
