@@ -12,7 +12,7 @@ mkdir -p build/logs; scripts/make-demo-data.sh
 echo "== wasm build";    scripts/build-wasm.sh
 
 # Scripted walk: the matcher on the synthesized default database, printed.
-build/native/mmrl walk --minutes 2
+build/native/mmrl walk --db web/public/data/default.mmrldb
 
 if [ ! -f web/public/policies/plane.onnx ]; then
   echo "== no plane policy: training it (about 15 s; see docs/POLICIES.md)"
