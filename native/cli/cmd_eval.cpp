@@ -36,7 +36,9 @@ void run_eval(const EvalArgs& a) {
   if (env.empty()) env = "plane";
   const Database db = ppo::run_database(a.db, a.cache);
   const SearchIndex index(db);
-  auto batch = ppo::make_task_batch(env, db, index, a.episodes);
+  // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
+  auto batch = ppo::make_task_batch(env, db, index, a.episodes, {true, false});
+  batch->set_level(10);
   ppo::Controller controller;
   std::string label;
   if (policy) {

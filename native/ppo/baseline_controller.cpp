@@ -2,16 +2,18 @@
 
 #include <stdexcept>
 
-#include "shared/env/plane_env.h"
+#include "shared/env/env.h"
 
 namespace mmrl::ppo {
 
+// Any task with a target (plane, obstacles): the baseline ignores everything but the goal.
 Controller baseline_controller(BaselineConfig config) {
   return [config](BatchEnv& batch, const float*, int n, float* actions) {
     for (int i = 0; i < n; ++i) {
-      auto* plane = dynamic_cast<PlaneEnv*>(batch.env(i));
-      if (!plane) throw std::runtime_error("the baseline controller needs the plane task's envs");
-      baseline_action(plane->matcher(), plane->goal(), config, actions + i * BatchEnv::action_size());
+      Env* env = batch.env(i);
+      Vec3 goal;
+      if (!env || !env->target(goal)) throw std::runtime_error("the baseline controller needs envs with a target");
+      baseline_action(env->matcher(), goal, config, actions + i * BatchEnv::action_size());
     }
   };
 }
