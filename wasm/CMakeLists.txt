@@ -3,11 +3,13 @@
 
 # C++ exceptions must be catchable everywhere (the bindings turn them into JS Errors),
 # so the core libraries get -fexceptions too, not only the bindings.
+# MMRL_WASM_SIMD (e.g. -msimd128) lets clang vectorize the search loops with wasm SIMD.
+set(MMRL_WASM_SIMD "-msimd128" CACHE STRING "wasm SIMD flags for the core")
 foreach(lib mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env)
   if(TARGET ${lib})
     get_target_property(_type ${lib} TYPE)
     if(_type STREQUAL "STATIC_LIBRARY")
-      target_compile_options(${lib} PRIVATE -fexceptions)
+      target_compile_options(${lib} PRIVATE -fexceptions ${MMRL_WASM_SIMD})
     endif()
   endif()
 endforeach()
