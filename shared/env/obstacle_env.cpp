@@ -42,10 +42,15 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
                       "c: normalized feature dims 0..14 of the frame playing: left foot position, right foot "
                       "position, left foot velocity, right foot velocity, hip velocity (x,y,z each, root frame)"});
   l.slices.push_back({"goal", feature::kCharacterDims, 2, "g: goal (x, z) in the root frame, metres * goal_obs_scale"});
-  l.slices.push_back({"sensor", feature::kCharacterDims + 2, c.sensor.size(),
-                      "o: occupancy grid in the root frame, sensor[row * cells + col] = fraction of the cell inside "
-                      "obstacles; cell centre x = (col - (cells-1)/2) * cell_size (left), z = (row - (cells-1)/2) * "
-                      "cell_size + forward_offset (forward)"});
+  std::string sensor_text =
+      "o: occupancy grid in the root frame, sensor[row * cells + col] = fraction of the cell inside "
+      "obstacles; cell centre x = (col - (cells-1)/2) * cell_size (left), z = (row - (cells-1)/2) * "
+      "cell_size + forward_offset (forward)";
+  if (c.sensor.velocity)  // the occupancy-only layout stays byte-identical (shipped policies compare it)
+    sensor_text += "; with sensor_velocity two more planes follow, sensor[n + i], sensor[2n + i] (n = cells^2): "
+                   "occupancy-weighted obstacle velocity in the root frame, x (left) and z (forward), m/s * "
+                   "sensor_velocity_scale";
+  l.slices.push_back({"sensor", feature::kCharacterDims + 2, c.sensor.size(), sensor_text});
   l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
   l.params.push_back({"step_seconds", c.step_seconds});
   l.params.push_back({"success_radius", c.success_radius});
@@ -54,6 +59,10 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
   l.params.push_back({"sensor_cell_size", c.sensor.cell_size});
   l.params.push_back({"sensor_forward_offset", c.sensor.forward_offset});
   l.params.push_back({"sensor_subsamples", c.sensor.subsamples});
+  if (c.sensor.velocity) {
+    l.params.push_back({"sensor_velocity", 1});
+    l.params.push_back({"sensor_velocity_scale", c.sensor.velocity_scale});
+  }
   l.params.push_back({"character_radius", c.character_radius});
   l.params.push_back({"obstacle_count", c.field.count});
   l.params.push_back({"arena", c.field.arena});
@@ -131,7 +140,17 @@ int ObstacleEnv::count_hits(const float* action12) const {
   if (!sanitize_action(*db_, action12, t)) return 0;
   action_to_world(matcher_, t, world);
   const Vec2 points[3] = {Vec2(world[0], world[1]), Vec2(world[2], world[3]), Vec2(world[4], world[5])};
-  return hash_.count_points_inside(points, 3);
+  if (!config_.predict_hits) return hash_.count_points_inside(points, 3);
+  int hits = 0;
+  for (int k = 0; k < 3; ++k) {
+    const float ahead = static_cast<float>(feature::kTrajectoryOffsets[k]) / db_->fps;
+    for (const Obstacle& o : obstacles_)
+      if ((o.position + o.velocity * ahead - points[k]).squaredNorm() < o.radius * o.radius) {
+        ++hits;
+        break;
+      }
+  }
+  return hits;
 }
 
 void ObstacleEnv::sense(float* out) const {

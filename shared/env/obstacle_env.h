@@ -18,6 +18,10 @@ struct ObstacleEnvConfig {
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
   float character_radius = 0.3f;   // the character is a disc of this radius for collisions
   bool hit_reward = true;          // false: the "no hit reward" ablation
+  // true: hits(a) tests each trajectory position against the obstacles moved on by their velocity
+  // to that position's time (+20/40/60 frames; no bounce) instead of where they are now. Off by
+  // default (the paper's hits(a)); see docs/OBSTACLES.md.
+  bool predict_hits = false;
   int level = kCurriculumMaxLevel; // curriculum level used by reset (speed factor, goal area)
   float hash_cell = 1.2f;          // spatial hash cell, metres
   ObstacleFieldConfig field;

@@ -13,6 +13,7 @@ void validate(const SensorConfig& c) {
   if (!(c.cell_size > 0.0f) || !std::isfinite(c.cell_size)) fail("cell_size must be > 0");
   if (!std::isfinite(c.forward_offset)) fail("forward_offset must be finite");
   if (c.subsamples < 1 || c.subsamples > 16) fail("subsamples must be in 1..16");
+  if (!std::isfinite(c.velocity_scale)) fail("velocity_scale must be finite");
 }
 
 Vec2 sensor_cell_center(const SensorConfig& c, int row, int col) {
@@ -30,6 +31,11 @@ void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2
   const float cell_reach = 0.5f * c.cell_size * std::sqrt(2.0f);  // centre to corner
   const int s = c.subsamples;
   const float weight = 1.0f / static_cast<float>(s * s);
+  const int n_cells = c.cells * c.cells;
+  // World velocity -> root frame (left, forward), scaled.
+  auto local_velocity = [&](const Vec2& v) -> Vec2 {
+    return Vec2(v.dot(left), v.dot(forward)) * c.velocity_scale;
+  };
   for (int row = 0; row < c.cells; ++row)
     for (int col = 0; col < c.cells; ++col) {
       const Vec2 centre = to_world(sensor_cell_center(c, row, col));
@@ -45,7 +51,8 @@ void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2
         }
       }
       float value = 0.0f;
-      if (full) {
+      Vec2 vel = Vec2::Zero();
+      if (full && !c.velocity) {
         value = 1.0f;
       } else if (n > 0) {
         int inside = 0;
@@ -58,13 +65,21 @@ void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2
               const Obstacle& o = obs[touching[k]];
               if ((o.position - p).squaredNorm() < o.radius * o.radius) {
                 ++inside;
+                vel += o.velocity;
                 break;
               }
             }
           }
-        value = inside * weight;
+        value = full ? 1.0f : inside * weight;
+        vel *= weight;
       }
-      out[row * c.cells + col] = value;
+      const int i = row * c.cells + col;
+      out[i] = value;
+      if (c.velocity) {
+        const Vec2 lv = local_velocity(vel);
+        out[n_cells + i] = lv.x();
+        out[2 * n_cells + i] = lv.y();
+      }
     }
 }
 

@@ -9,6 +9,12 @@
 // Value = fraction of the cell inside obstacles, estimated on subsamples x subsamples points
 // (1 = binary occupancy of the cell centre). Default 9 x 9 cells of 0.5 m (4.5 m square)
 // shifted 1 m forward (the character looks where it goes), 3 x 3 subsamples.
+// With `velocity` (default on) two more planes follow the occupancy plane: sensor[n + i] and
+// sensor[2n + i] (n = cells * cells) are the obstacle velocity in the root frame, x (left) and
+// z (forward), m/s * velocity_scale, averaged over the cell's subsamples (a subsample outside
+// every obstacle counts 0, so the planes are occupancy-weighted; the first covering obstacle
+// of a subsample gives its velocity). Meant for moving obstacles: one occupancy snapshot cannot
+// tell a disc drifting into the path from one drifting away.
 #include <vector>
 
 #include "shared/env/obstacle_hash.h"
@@ -20,7 +26,10 @@ struct SensorConfig {
   float cell_size = 0.5f;
   float forward_offset = 1.0f;
   int subsamples = 3;
-  int size() const { return cells * cells; }
+  bool velocity = true;        // add the two obstacle-velocity planes (false: the old 81-value layout)
+  float velocity_scale = 1.0f; // m/s -> observation
+  int planes() const { return velocity ? 3 : 1; }
+  int size() const { return cells * cells * planes(); }
 };
 
 void validate(const SensorConfig& c);  // throws std::invalid_argument with the reason

@@ -100,7 +100,7 @@ TEST_CASE("sensor through the env: the observation's sensor slice follows the ma
   REQUIRE(layout.slices.size() == 3);
   REQUIRE(layout.slices[2].name == "sensor");
   REQUIRE(layout.slices[2].begin == 17);
-  REQUIRE(env.observation_size() == 17 + 81);
+  REQUIRE(env.observation_size() == 17 + 3 * 81);  // occupancy + velocity x, z planes (default)
   std::mt19937_64 rng(2);
   env.reset(rng);
   const int frame = env.matcher().frame();
@@ -113,6 +113,28 @@ TEST_CASE("sensor through the env: the observation's sensor slice follows the ma
     CHECK(obs[17 + 8 * 9 + 4] == 1.0f);  // row 8 = 2 m ahead
     CHECK(obs[17 + 0 * 9 + 4] == 0.0f);  // 2 m behind
   }
+}
+
+TEST_CASE("sensor velocity planes: root-frame obstacle velocity, occupancy-weighted", "[env][sensor]") {
+  SensorConfig s = centred();
+  s.velocity = true;
+  REQUIRE(s.size() == 3 * 81);
+  Obstacle o = disc(Vec2(0.0f, 2.0f), 0.6f);  // 2 m ahead at yaw 0
+  o.velocity = Vec2(0.5f, -0.25f);             // world x = left at yaw 0, world z = forward
+  auto out = sense(s, {o}, Vec2::Zero(), 0.0f);
+  const int i = 8 * 9 + 4;
+  CHECK(out[i] == 1.0f);
+  CHECK(out[81 + i] == Approx(0.5f));
+  CHECK(out[162 + i] == Approx(-0.25f));
+  CHECK(out[81 + 0 * 9 + 4] == 0.0f);  // empty cell: no velocity
+  // Turned half a circle, the same disc behind moves (-0.5 left, +0.25 forward) in the root frame.
+  o.position = Vec2(0.0f, -2.0f);
+  out = sense(s, {o}, Vec2::Zero(), 3.14159265f);
+  CHECK(out[i] == 1.0f);
+  CHECK(out[81 + i] == Approx(-0.5f).margin(1e-5));
+  CHECK(out[162 + i] == Approx(0.25f).margin(1e-5));
+  s.velocity = false;
+  CHECK(s.size() == 81);
 }
 
 TEST_CASE("sensor config errors are reported", "[env][sensor]") {
