@@ -9,7 +9,7 @@
 // Value = fraction of the cell inside obstacles, estimated on subsamples x subsamples points
 // (1 = binary occupancy of the cell centre). Default 9 x 9 cells of 0.5 m (4.5 m square)
 // shifted 1 m forward (the character looks where it goes), 3 x 3 subsamples.
-// With `velocity` (default on) two more planes follow the occupancy plane: sensor[n + i] and
+// With `velocity` (default off) two more planes follow the occupancy plane: sensor[n + i] and
 // sensor[2n + i] (n = cells * cells) are the obstacle velocity in the root frame, x (left) and
 // z (forward), m/s * velocity_scale, averaged over the cell's subsamples (a subsample outside
 // every obstacle counts 0, so the planes are occupancy-weighted; the first covering obstacle
@@ -26,7 +26,7 @@ struct SensorConfig {
   float cell_size = 0.5f;
   float forward_offset = 1.0f;
   int subsamples = 3;
-  bool velocity = true;        // add the two obstacle-velocity planes (false: the old 81-value layout)
+  bool velocity = false;       // add the two obstacle-velocity planes (off: the 81-value layout; measured no gain)
   float velocity_scale = 1.0f; // m/s -> observation
   int planes() const { return velocity ? 3 : 1; }
   int size() const { return cells * cells * planes(); }

@@ -100,7 +100,7 @@ TEST_CASE("sensor through the env: the observation's sensor slice follows the ma
   REQUIRE(layout.slices.size() == 3);
   REQUIRE(layout.slices[2].name == "sensor");
   REQUIRE(layout.slices[2].begin == 17);
-  REQUIRE(env.observation_size() == 17 + 3 * 81);  // occupancy + velocity x, z planes (default)
+  REQUIRE(env.observation_size() == 17 + 81);  // occupancy only by default (velocity planes off)
   std::mt19937_64 rng(2);
   env.reset(rng);
   const int frame = env.matcher().frame();
