@@ -7,7 +7,7 @@
 
 #include "shared/db/features.h"
 #include "shared/env/action_codec.h"
-#include "shared/env/springs.h"
+#include "shared/matcher/spring.h"
 
 namespace mmrl {
 
@@ -35,14 +35,12 @@ void baseline_action(const Matcher& m, const Vec3& world_goal, const BaselineCon
       desired_velocity = to_goal / d * (config.max_speed * std::min(1.0f, d / config.slow_radius));
       if (d > 1e-2f) desired_rotation = quat_from_heading(std::atan2(to_goal.x(), to_goal.z()));
     }
-    springs::velocity_spring_position_update(position, velocity, acceleration, desired_velocity,
-                                             config.velocity_halflife, dt);
+    velocity_spring_update(position, velocity, acceleration, desired_velocity, config.velocity_halflife, dt);
     // Rotations are predicted from the start state over (i+1)*dt, as in Holden's
     // trajectory_rotations_predict.
     Quat rotation = Quat::Identity();
     Vec3 angular_velocity = angular_velocity0;
-    springs::simple_spring_damper_exact(rotation, angular_velocity, desired_rotation, config.rotation_halflife,
-                                        (i + 1) * dt);
+    rotation_spring_update(rotation, angular_velocity, desired_rotation, config.rotation_halflife, (i + 1) * dt);
     const Vec3 dir = rotation * Vec3::UnitZ();
     raw[2 * i] = position.x();
     raw[2 * i + 1] = position.z();

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "shared/env/springs.h"
+#include "shared/matcher/spring.h"
 
 using namespace mmrl;
 
@@ -11,7 +11,7 @@ TEST_CASE("velocity spring reaches the desired velocity without overshoot", "[en
   const Vec3 desired(1.5f, 0.0f, 0.0f);
   float last_v = 0.0f;
   for (int i = 0; i < 120; ++i) {
-    springs::velocity_spring_position_update(p, v, a, desired, 0.27f, 1.0f / 60.0f);
+    velocity_spring_update(p, v, a, desired, 0.27f, 1.0f / 60.0f);
     CHECK(v.x() >= last_v - 1e-6f);  // critically damped: monotone
     CHECK(v.x() <= desired.x() + 1e-5f);
     last_v = v.x();
@@ -19,7 +19,7 @@ TEST_CASE("velocity spring reaches the desired velocity without overshoot", "[en
   CHECK(v.x() == Approx(desired.x()).margin(1e-2));
   // Exact integration: one big step equals many small ones.
   Vec3 p1 = Vec3::Zero(), v1 = Vec3::Zero(), a1 = Vec3::Zero();
-  springs::velocity_spring_position_update(p1, v1, a1, desired, 0.27f, 2.0f);
+  velocity_spring_update(p1, v1, a1, desired, 0.27f, 2.0f);
   CHECK(p1.x() == Approx(p.x()).epsilon(1e-3));
   CHECK(v1.x() == Approx(v.x()).epsilon(1e-3));
 }
@@ -30,8 +30,8 @@ TEST_CASE("rotation spring turns towards the goal heading", "[env][springs]") {
   Vec3 w = Vec3::Zero();
   Quat half = x;
   Vec3 wh = w;
-  springs::simple_spring_damper_exact(half, wh, goal, 0.27f, 0.27f);
-  springs::simple_spring_damper_exact(x, w, goal, 0.27f, 3.0f);
+  rotation_spring_update(half, wh, goal, 0.27f, 0.27f);
+  rotation_spring_update(x, w, goal, 0.27f, 3.0f);
   CHECK(heading_of(x) == Approx(1.2f).margin(1e-3));
   CHECK(heading_of(half) > 0.0f);
   CHECK(heading_of(half) < 1.2f);
