@@ -170,26 +170,18 @@ void ObstacleEnv::observe(float* obs) const {
 }
 
 bool ObstacleEnv::begin_step(const float* action, float* query27, StepInfo& info) {
-  info = StepInfo{};
   float t[ActionLayout::kSize];
-  if (!sanitize_action(*db_, action, t)) {
-    info.action_invalid = true;
+  if (!begin_matching_step(*db_, matcher_, action, t, query27, info)) {
     pending_hits_ = 0;
     return false;
   }
   // Hits are judged where the action is given: the obstacles as the policy sensed them.
   pending_hits_ = count_hits(t);
-  matcher_.build_query(t, query27);
   return true;
 }
 
 void ObstacleEnv::end_step(const SearchResult& result, StepInfo& info) {
-  if (!info.action_invalid) {
-    if (result.frame < 0 || result.frame >= db_->frames)
-      throw std::runtime_error("ObstacleEnv::end_step: search returned no valid frame (" +
-                               std::to_string(result.frame) + ")");
-    if (result.frame != matcher_.frame()) matcher_.transition_to(result.frame);
-  }
+  apply_search_result(*db_, matcher_, result, info, "ObstacleEnv");
   info.hits = info.action_invalid ? 0 : pending_hits_;
   // Frame by frame, so a collision in the middle of the step is not missed.
   const int frames = std::max(1, static_cast<int>(std::lround(config_.step_seconds * db_->fps)));

@@ -96,23 +96,12 @@ void PlaneEnv::observe(float* obs) const {
 }
 
 bool PlaneEnv::begin_step(const float* action, float* query27, StepInfo& info) {
-  info = StepInfo{};
   float t[ActionLayout::kSize];
-  if (!sanitize_action(*db_, action, t)) {
-    info.action_invalid = true;
-    return false;
-  }
-  matcher_.build_query(t, query27);
-  return true;
+  return begin_matching_step(*db_, matcher_, action, t, query27, info);
 }
 
 void PlaneEnv::end_step(const SearchResult& result, StepInfo& info) {
-  if (!info.action_invalid) {
-    if (result.frame < 0 || result.frame >= db_->frames)
-      throw std::runtime_error("PlaneEnv::end_step: search returned no valid frame (" +
-                               std::to_string(result.frame) + ")");
-    if (result.frame != matcher_.frame()) matcher_.transition_to(result.frame);
-  }
+  apply_search_result(*db_, matcher_, result, info, "PlaneEnv");
   matcher_.advance(config_.step_seconds);
   ++t_;
   // Ground distance only: the goal lies on the plane and the root stays at y = 0.

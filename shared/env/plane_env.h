@@ -66,4 +66,12 @@ class PlaneEnv : public Env {
 // Clamps an action into the database's trajectory feature range; false on NaN/inf.
 bool sanitize_action(const Database& db, const float* in12, float* out12);
 
+// The two halves of an RL step that every task shares. begin: sanitize the action into t12 and
+// build the query [c now, t]; false (info.action_invalid) when rejected. end: check the searched
+// frame and transition to it (nothing for a rejected action); `task` names the env in errors.
+bool begin_matching_step(const Database& db, const Matcher& matcher, const float* action, float* t12,
+                         float* query27, StepInfo& info);
+void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const StepInfo& info,
+                         const char* task);
+
 }  // namespace mmrl

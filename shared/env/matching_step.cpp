@@ -1,0 +1,29 @@
+// The shared halves of one RL step (declared in plane_env.h beside sanitize_action).
+#include <stdexcept>
+#include <string>
+
+#include "shared/env/plane_env.h"
+
+namespace mmrl {
+
+bool begin_matching_step(const Database& db, const Matcher& matcher, const float* action, float* t12,
+                         float* query27, StepInfo& info) {
+  info = StepInfo{};
+  if (!sanitize_action(db, action, t12)) {
+    info.action_invalid = true;
+    return false;
+  }
+  matcher.build_query(t12, query27);
+  return true;
+}
+
+void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const StepInfo& info,
+                         const char* task) {
+  if (info.action_invalid) return;
+  if (result.frame < 0 || result.frame >= db.frames)
+    throw std::runtime_error(std::string(task) + "::end_step: search returned no valid frame (" +
+                             std::to_string(result.frame) + ")");
+  if (result.frame != matcher.frame()) matcher.transition_to(result.frame);
+}
+
+}  // namespace mmrl
