@@ -9,6 +9,7 @@
 #include "native/onnx/onnx_controller.h"
 #include "native/ppo/baseline_controller.h"
 #include "native/ppo/eval_report.h"
+#include "native/ppo/planner_controller.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
 
@@ -19,6 +20,7 @@ using namespace mmrl;
 struct EvalArgs {
   std::string policy, controller, env, db, cache = "runs/.cache", json;
   int episodes = 100;
+  PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
 };
 
@@ -30,10 +32,10 @@ void run_eval(const EvalArgs& a) {
   if (!a.policy.empty()) {
     policy = std::make_unique<onnx_policy::OnnxPolicy>(onnx_policy::OnnxPolicy::load(a.policy));
     if (env.empty()) env = policy->metadata().env;
-  } else if (a.controller != "baseline") {
-    throw std::runtime_error("eval: unknown controller '" + a.controller + "' (known: baseline)");
+  } else if (a.controller != "baseline" && a.controller != "planner") {
+    throw std::runtime_error("eval: unknown controller '" + a.controller + "' (known: baseline, planner)");
   }
-  if (env.empty()) env = "plane";
+  if (env.empty()) env = a.controller == "planner" ? "obstacles" : "plane";
   const Database db = ppo::run_database(a.db, a.cache);
   const SearchIndex index(db);
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
@@ -46,8 +48,8 @@ void run_eval(const EvalArgs& a) {
     controller = onnx_policy::onnx_controller(*policy);
     label = a.policy;
   } else {
-    controller = ppo::baseline_controller();
-    label = "baseline";
+    controller = a.controller == "planner" ? ppo::planner_controller(a.planner) : ppo::baseline_controller();
+    label = a.controller;
   }
   const ppo::EvalResult r = ppo::evaluate(*batch, controller, a.seed, batch->step_seconds());
   std::printf("%s", ppo::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
@@ -59,7 +61,15 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate an ONNX policy or the baseline on fixed episodes");
   cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
-  cmd->add_option("--controller", a->controller, "built-in controller: baseline");
+  cmd->add_option("--controller", a->controller, "built-in controller: baseline, or planner (obstacles; looks ahead in a copy of the env)");
+  cmd->add_option("--planner-horizon", a->planner.horizon, "planner: steps simulated per candidate")
+      ->capture_default_str();
+  cmd->add_option("--planner-headings", a->planner.heading_offsets_deg, "planner: heading offsets from the goal bearing, degrees")
+      ->delimiter(',');
+  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',');
+  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)");
+  cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
+  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
   cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str();
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");

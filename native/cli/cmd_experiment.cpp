@@ -17,12 +17,12 @@
 
 #include "native/cli/commands.h"
 #include "native/onnx/onnx_export.h"
+#include "native/ppo/baseline_controller.h"
 #include "native/ppo/evaluate.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/run_log.h"
 #include "native/ppo/task_env.h"
 #include "native/ppo/trainer.h"
-#include "shared/env/baseline.h"
 #include "shared/env/curriculum.h"
 
 namespace {
@@ -34,7 +34,7 @@ using Clock = std::chrono::steady_clock;
 struct Options {
   int64_t steps = 1000000;
   int seeds = 1, eval_episodes = 200, threads = 2;
-  bool is_short = false;
+  bool is_short = false, with_teacher = false;
   std::string out = "runs/ablation", config, db, cache = "runs/.cache";
 };
 
@@ -49,17 +49,6 @@ struct SeedRun {
   int level = 0;
   double wall = 0;
 };
-
-ppo::Controller baseline_controller() {
-  return [](ppo::BatchEnv& batch, const float*, int n, float* actions) {
-    for (int i = 0; i < n; ++i) {
-      Env* env = batch.env(i);
-      Vec3 goal;
-      if (!env || !env->target(goal)) throw std::runtime_error("experiment: the baseline needs envs with a target");
-      baseline_action(env->matcher(), goal, BaselineConfig{}, actions + i * ppo::BatchEnv::action_size());
-    }
-  };
-}
 
 ppo::EvalResult evaluate_at_level10(const Database& db, const SearchIndex& index, const Options& o, bool hit_reward,
                                     const ppo::Controller& controller, uint64_t eval_seed) {
@@ -180,14 +169,17 @@ void run_ablation(Options o) {
   if (config.empty() && fs::exists("configs/obstacles.json")) config = "configs/obstacles.json";
   if (!config.empty()) base = ppo::load_config(config);
   else base.rollout_steps = 64;  // longer than the plane default: episodes at level 10 take ~30 steps
+  // The paper's ablation is about PPO's hit reward and curriculum: the teacher is off unless asked for.
+  if (!o.with_teacher) base.teacher.clear();
   const auto t0 = Clock::now();
   const Database db = ppo::run_database(o.db, o.cache);
   const SearchIndex index(db);
   fs::create_directories(o.out);
   std::printf("ablation: 3 configurations x %d seed(s) x %lld steps (%d envs x %d steps per iteration), config %s, "
-              "db %d frames; evaluation: %d fixed episodes at level 10 (seed %llu)\n",
+              "db %d frames, teacher %s; evaluation: %d fixed episodes at level 10 (seed %llu)\n",
               o.seeds, static_cast<long long>(o.steps), base.num_envs, base.rollout_steps,
-              config.empty() ? "built-in" : config.c_str(), db.frames, o.eval_episodes,
+              config.empty() ? "built-in" : config.c_str(), db.frames,
+              base.teacher.empty() ? "off" : base.teacher.c_str(), o.eval_episodes,
               static_cast<unsigned long long>(base.eval_seed));
   std::fflush(stdout);
 
@@ -200,7 +192,7 @@ void run_ablation(Options o) {
     write_band_csv(o.out + "/" + v.name + "/curve.csv", runs);
     results.push_back(std::move(runs));
   }
-  const ppo::EvalResult baseline = evaluate_at_level10(db, index, o, true, baseline_controller(), base.eval_seed);
+  const ppo::EvalResult baseline = evaluate_at_level10(db, index, o, true, ppo::baseline_controller(), base.eval_seed);
 
   std::ostringstream t;
   t << "| configuration | success ratio | collision rate | time to target (s) | level reached | training wall (s) |\n"
@@ -219,6 +211,7 @@ void run_ablation(Options o) {
   const double total = std::chrono::duration<double>(Clock::now() - t0).count();
   std::ostringstream md;
   md << "# Obstacle task ablation\n\n" << o.seeds << " seed(s) x " << o.steps << " env steps per configuration; "
+     << "teacher " << (base.teacher.empty() ? "off" : base.teacher) << "; "
      << o.eval_episodes << " fixed evaluation episodes at level 10 (eval seed " << base.eval_seed
      << "), deterministic policy (action mean). Wall time of the whole experiment: " << fmt("%.0f", total)
      << " s.\n\n" << t.str() << "\n![ablation](ablation.png)\n";
@@ -244,6 +237,7 @@ mmrl::cli::Registrar reg("experiment", [](CLI::App& app) {
   cmd->add_option("--seeds", o->seeds, "seeds per configuration (1..K)")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
   cmd->add_flag("--short", o->is_short, "at most 98304 steps per configuration (about 10 minutes in all)");
+  cmd->add_flag("--with-teacher", o->with_teacher, "keep the config's teacher (default: off, the paper's PPO)");
   cmd->add_option("--eval-episodes", o->eval_episodes, "fixed evaluation episodes at level 10")->capture_default_str();
   cmd->add_option("--threads", o->threads, "torch threads")->capture_default_str();
   cmd->add_option("--config", o->config, "PPO config (default configs/obstacles.json when present)")

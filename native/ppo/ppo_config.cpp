@@ -1,5 +1,6 @@
 #include "native/ppo/ppo_config.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -24,6 +25,8 @@ void for_each_field(Config& c, F&& f) {
   f("max_grad_norm", c.max_grad_norm); f("norm_adv", c.norm_adv); f("target_kl", c.target_kl);
   f("eval_episodes", c.eval_episodes); f("eval_seed", c.eval_seed); f("checkpoint_every", c.checkpoint_every);
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
+  f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
+  f("bc_extra_epochs", c.bc_extra_epochs); f("teacher_momentum", c.teacher_momentum);
 }
 
 template <class T>
@@ -128,6 +131,12 @@ void validate(const PpoConfig& c) {
   need(c.threads > 0, "threads must be > 0");
   need(c.obs_clip >= 0, "obs_clip must be >= 0");
   need(c.eval_episodes > 0, "eval_episodes must be > 0");
+  need(c.teacher.empty() || c.teacher == "planner", "teacher must be \"\" or \"planner\"");
+  need(c.teacher_labels > 0, "teacher_labels must be > 0");
+  need(c.bc_coef >= 0 && std::isfinite(c.bc_coef), "bc_coef must be >= 0");
+  need(c.bc_steps >= 0, "bc_steps must be >= 0");
+  need(c.bc_extra_epochs >= 0, "bc_extra_epochs must be >= 0");
+  need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
 }
 
 }  // namespace mmrl::ppo

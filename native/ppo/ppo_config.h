@@ -44,6 +44,16 @@ struct PpoConfig {
   // Obstacle task switches (the paper's ablations: --no-hit-reward, --no-curriculum).
   bool hit_reward = true;
   bool curriculum = true;
+
+  // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
+  // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading
+  // linearly to 0 at bc_steps env steps, pulls the policy mean towards its actions.
+  std::string teacher;
+  int teacher_labels = 1024;
+  float bc_coef = 1.0f;
+  int64_t bc_steps = 1000000;
+  int bc_extra_epochs = 0;  // cloning-only passes over the labels after each PPO update
+  float teacher_momentum = 0.0f;  // planner: bonus for keeping the current heading (PlannerConfig::momentum)
 };
 
 std::string to_json(const PpoConfig& c);                 // pretty JSON

@@ -12,10 +12,10 @@ namespace {
 
 std::string csv_line(const IterationStats& s) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%lld,%.4f,%.5f,%.5f,%.3f,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.5f,%.6g,%d,%d",
+  std::snprintf(buf, sizeof buf, "%d,%lld,%.4f,%.5f,%.5f,%.3f,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.5f,%.6g,%d,%d,%.6g,%.6g",
                 s.iteration, static_cast<long long>(s.steps), s.wall_seconds, s.mean_return, s.success_ratio,
                 s.mean_length, s.episodes, s.policy_loss, s.value_loss, s.entropy, s.approx_kl, s.clip_fraction,
-                s.explained_variance, s.learning_rate, s.level, s.invalid_actions);
+                s.explained_variance, s.learning_rate, s.level, s.invalid_actions, s.bc_loss, s.bc_weight);
   return buf;
 }
 
@@ -23,7 +23,7 @@ std::string csv_line(const IterationStats& s) {
 
 const char* RunLog::csv_header() {
   return "iteration,steps,wall_seconds,mean_return,success_ratio,episode_length,episodes,policy_loss,value_loss,"
-         "entropy,approx_kl,clip_fraction,explained_variance,learning_rate,level,invalid_actions";
+         "entropy,approx_kl,clip_fraction,explained_variance,learning_rate,level,invalid_actions,bc_loss,bc_weight";
 }
 
 std::string to_json_line(const IterationStats& s) {
@@ -35,7 +35,9 @@ std::string to_json_line(const IterationStats& s) {
                       {"approx_kl", s.approx_kl},         {"clip_fraction", s.clip_fraction},
                       {"explained_variance", s.explained_variance}, {"learning_rate", s.learning_rate},
                       {"level", s.level},                 {"invalid_actions", s.invalid_actions},
-                      {"rollout_seconds", s.rollout_seconds}, {"update_seconds", s.update_seconds}};
+                      {"rollout_seconds", s.rollout_seconds}, {"update_seconds", s.update_seconds},
+                      {"bc_loss", s.bc_loss},             {"bc_weight", s.bc_weight},
+                      {"teacher_seconds", s.teacher_seconds}};
   return j.dump();
 }
 

@@ -14,6 +14,7 @@
 #include "native/ppo/agent.h"
 #include "native/ppo/gae.h"
 #include "native/ppo/ppo_loss.h"
+#include "native/ppo/teacher.h"
 
 namespace mmrl::ppo {
 namespace {
@@ -73,6 +74,16 @@ struct Trainer::Impl {
   std::vector<float> raw_obs, advantages, returns, last_values;
   std::vector<StepInfo> infos;
   std::vector<float> action_offset, action_scale, env_actions;  // env action = offset + scale * u
+  // Teacher labels of this iteration: raw observations and the teacher's actions in unit space.
+  Teacher teacher;
+  std::vector<float> bc_raw_obs, bc_u;
+  int bc_rows = 0;
+
+  // Weight of the behaviour-cloning term now (0: no teacher, or its phase is over).
+  double bc_weight() const {
+    if (!teacher || cfg.bc_steps <= 0) return 0.0;
+    return cfg.bc_coef * std::max(0.0, 1.0 - static_cast<double>(global_step) / static_cast<double>(cfg.bc_steps));
+  }
 
   void to_env_actions(const float* u, int rows, float* out) const {
     for (int i = 0; i < rows; ++i)
@@ -132,6 +143,7 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.action_scale.resize(Impl::A);
   m.env->action_affine(m.action_offset.data(), m.action_scale.data());
   m.env_actions.resize(static_cast<size_t>(m.n) * Impl::A);
+  if (!config.teacher.empty()) m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum);
 }
 
 Trainer::~Trainer() = default;
@@ -167,8 +179,31 @@ IterationStats Trainer::iterate() {
   double sum_return = 0, sum_length = 0;
   int successes = 0;
 
+  // Teacher: per step, a rotating set of envs is labelled (teacher_labels spread over the rollout).
+  const double bc_weight = m.bc_weight();
+  const int labels_per_step = bc_weight > 0 ? std::min(n, (c.teacher_labels + T - 1) / T) : 0;
+  m.bc_rows = 0;
+  m.bc_raw_obs.resize(static_cast<size_t>(labels_per_step) * T * d);
+  m.bc_u.resize(static_cast<size_t>(labels_per_step) * T * A);
+  std::vector<int> label_envs(labels_per_step);
+  std::vector<float> label_actions(static_cast<size_t>(labels_per_step) * A);
+  double teacher_seconds = 0;
+
   m.env->reset(iteration_seed(c.seed, m.iteration), m.raw_obs.data());
   for (int t = 0; t < T; ++t) {
+    if (labels_per_step > 0) {
+      const auto t_teacher = Clock::now();
+      for (int k = 0; k < labels_per_step; ++k) label_envs[k] = (t * labels_per_step + k) % n;
+      m.teacher(*m.env, label_envs.data(), labels_per_step, label_actions.data());
+      for (int k = 0; k < labels_per_step; ++k, ++m.bc_rows) {
+        const float* o = &m.raw_obs[static_cast<size_t>(label_envs[k]) * d];
+        std::copy(o, o + d, &m.bc_raw_obs[static_cast<size_t>(m.bc_rows) * d]);
+        for (int j = 0; j < A; ++j)
+          m.bc_u[static_cast<size_t>(m.bc_rows) * A + j] =
+              std::clamp((label_actions[k * A + j] - m.action_offset[j]) / m.action_scale[j], -5.0f, 5.0f);
+      }
+      teacher_seconds += seconds_since(t_teacher);
+    }
     float* obs_t = &m.obs[static_cast<size_t>(t) * n * d];
     m.norm.update(m.raw_obs.data(), n);
     m.norm.normalize(m.raw_obs.data(), obs_t, n);
@@ -228,10 +263,20 @@ IterationStats Trainer::iterate() {
   const int64_t mb_size = B / c.num_minibatches;
   std::vector<int64_t> order(B);
   std::iota(order.begin(), order.end(), 0);
+  // Teacher labels, normalized with the statistics the rollout ended with; a share per minibatch.
+  std::vector<float> bc_obs(static_cast<size_t>(m.bc_rows) * d);
+  if (m.bc_rows > 0) m.norm.normalize(m.bc_raw_obs.data(), bc_obs.data(), m.bc_rows);
+  const torch::Tensor b_bc_obs = as_tensor(bc_obs.data(), {m.bc_rows, d});
+  const torch::Tensor b_bc_u = as_tensor(m.bc_u.data(), {m.bc_rows, A});
+  const int64_t bc_mb = m.bc_rows / c.num_minibatches;
+  std::vector<int64_t> bc_order(m.bc_rows);
+  std::iota(bc_order.begin(), bc_order.end(), 0);
+  double sum_bc = 0;
   double sum_pl = 0, sum_vl = 0, sum_kl = 0, sum_cf = 0, sum_ent = 0;
   int updates = 0;
   for (int epoch = 0; epoch < c.update_epochs; ++epoch) {
     std::shuffle(order.begin(), order.end(), m.rng);
+    if (bc_mb > 0) std::shuffle(bc_order.begin(), bc_order.end(), m.rng);
     double epoch_kl = 0;
     int epoch_updates = 0;
     for (int mb = 0; mb < c.num_minibatches; ++mb) {
@@ -247,7 +292,14 @@ IterationStats Trainer::iterate() {
       const torch::Tensor new_value = m.agent->value(mb_obs);
       const torch::Tensor v_loss = value_loss(new_value, b_values.index_select(0, idx),
                                               b_returns.index_select(0, idx), c.clip_coef, c.clip_vloss);
-      const torch::Tensor loss = pg.loss - c.ent_coef * entropy + c.vf_coef * v_loss;
+      torch::Tensor loss = pg.loss - c.ent_coef * entropy + c.vf_coef * v_loss;
+      if (bc_mb > 0) {  // behaviour cloning towards the teacher (squared error of the mean, unit space)
+        const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
+        const torch::Tensor bc = (m.agent->mean(b_bc_obs.index_select(0, bidx)) - b_bc_u.index_select(0, bidx))
+                                     .pow(2).sum(1).mean();
+        loss = loss + bc_weight * bc;
+        sum_bc += bc.item<double>();
+      }
 
       m.optimizer->zero_grad();
       loss.backward();
@@ -264,6 +316,19 @@ IterationStats Trainer::iterate() {
       ++epoch_updates;
     }
     if (c.target_kl > 0 && epoch_kl / epoch_updates > c.target_kl) break;
+  }
+  // Labels are expensive (the teacher plans for each): extra cloning-only passes use them more.
+  for (int epoch = 0; bc_mb > 0 && epoch < c.bc_extra_epochs; ++epoch) {
+    std::shuffle(bc_order.begin(), bc_order.end(), m.rng);
+    for (int mb = 0; mb < c.num_minibatches; ++mb) {
+      const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
+      const torch::Tensor bc =
+          (m.agent->mean(b_bc_obs.index_select(0, bidx)) - b_bc_u.index_select(0, bidx)).pow(2).sum(1).mean();
+      m.optimizer->zero_grad();
+      (bc_weight * bc).backward();
+      torch::nn::utils::clip_grad_norm_(m.agent->parameters(), c.max_grad_norm);
+      m.optimizer->step();
+    }
   }
   st.update_seconds = seconds_since(t_update);
 
@@ -301,6 +366,9 @@ IterationStats Trainer::iterate() {
   st.entropy = sum_ent / updates;
   st.approx_kl = sum_kl / updates;
   st.clip_fraction = sum_cf / updates;
+  st.bc_loss = bc_mb > 0 ? sum_bc / updates : 0.0;
+  st.bc_weight = bc_weight;
+  st.teacher_seconds = teacher_seconds;
   m.env->end_iteration(st.success_ratio);
   st.level = m.env->level();
   return st;

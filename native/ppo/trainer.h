@@ -25,6 +25,8 @@ struct IterationStats {
   double explained_variance = 0, learning_rate = 0;
   int level = 0;                // curriculum level (obstacles)
   int invalid_actions = 0;
+  double bc_loss = 0, bc_weight = 0;  // teacher term (0 without a teacher or after its phase)
+  double teacher_seconds = 0;         // of rollout_seconds, spent labelling
 };
 
 class Trainer {

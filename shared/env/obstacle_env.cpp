@@ -50,6 +50,9 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
     sensor_text += "; with sensor_velocity two more planes follow, sensor[n + i], sensor[2n + i] (n = cells^2): "
                    "occupancy-weighted obstacle velocity in the root frame, x (left) and z (forward), m/s * "
                    "sensor_velocity_scale";
+  if (!c.sensor.lookahead.empty())
+    sensor_text += "; then one occupancy plane per sensor_lookahead_j (seconds): the same grid, in the root frame "
+                   "now, over the obstacles moved on by their velocity for that time (bouncing off the walls)";
   l.slices.push_back({"sensor", feature::kCharacterDims + 2, c.sensor.size(), sensor_text});
   l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
   l.params.push_back({"step_seconds", c.step_seconds});
@@ -59,6 +62,8 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
   l.params.push_back({"sensor_cell_size", c.sensor.cell_size});
   l.params.push_back({"sensor_forward_offset", c.sensor.forward_offset});
   l.params.push_back({"sensor_subsamples", c.sensor.subsamples});
+  for (size_t j = 0; j < c.sensor.lookahead.size(); ++j)
+    l.params.push_back({"sensor_lookahead_" + std::to_string(j), c.sensor.lookahead[j]});
   if (c.sensor.velocity) {
     l.params.push_back({"sensor_velocity", 1});
     l.params.push_back({"sensor_velocity_scale", c.sensor.velocity_scale});
@@ -97,7 +102,25 @@ void ObstacleEnv::set_level(int level) {
   config_.level = level;
 }
 
-void ObstacleEnv::rebuild_hash() { hash_.build(obstacles_, config_.field.arena, config_.hash_cell); }
+ObstacleEnv::ObstacleEnv(const ObstacleEnv& o)
+    : Env(o), db_(o.db_), index_(o.index_), config_(o.config_), matcher_(o.matcher_), layout_(o.layout_),
+      start_frames_(o.start_frames_), obstacles_(o.obstacles_), predicted_planes_(o.predicted_planes_),
+      goal_(o.goal_), t_(o.t_), pending_hits_(o.pending_hits_) {
+  rebuild_hash();
+}
+
+void ObstacleEnv::rebuild_hash() {
+  hash_.build(obstacles_, config_.field.arena, config_.hash_cell);
+  const std::vector<float>& times = config_.sensor.lookahead;
+  if (!predicted_planes_) return;
+  future_.resize(times.size());
+  future_hash_.resize(times.size());
+  for (size_t j = 0; j < times.size(); ++j) {
+    future_[j] = obstacles_;
+    move_obstacles(future_[j], config_.field.arena, times[j]);
+    future_hash_[j].build(future_[j], config_.field.arena, config_.hash_cell);
+  }
+}
 
 void ObstacleEnv::reset(std::mt19937_64& g) {
   const CurriculumLevel lv = curriculum_level(config_.level);
@@ -153,11 +176,27 @@ int ObstacleEnv::count_hits(const float* action12) const {
   return hits;
 }
 
+void ObstacleEnv::drop_predicted_planes() {
+  predicted_planes_ = false;
+  future_.clear();
+  future_hash_.clear();
+}
+
 void ObstacleEnv::sense(float* out) const {
+  if (!predicted_planes_ && !config_.sensor.lookahead.empty())
+    throw std::logic_error("ObstacleEnv: observed after drop_predicted_planes");
   const Vec3 f = matcher_.root_rotation() * Vec3(0.0f, 0.0f, 1.0f);
   const Vec3 l = matcher_.root_rotation() * Vec3(1.0f, 0.0f, 0.0f);
-  sense_obstacles(config_.sensor, hash_, ground(matcher_.root_position()), Vec2(f.x(), f.z()).normalized(),
-                  Vec2(l.x(), l.z()).normalized(), out, scratch_);
+  const Vec2 root = ground(matcher_.root_position()), forward = Vec2(f.x(), f.z()).normalized(),
+             left = Vec2(l.x(), l.z()).normalized();
+  sense_obstacles(config_.sensor, hash_, root, forward, left, out, scratch_);
+  // Predicted planes: occupancy only, same grid (in the root frame now) over the moved obstacles.
+  SensorConfig occupancy = config_.sensor;
+  occupancy.velocity = false;
+  const int n = config_.sensor.cells * config_.sensor.cells;
+  float* plane = out + n * config_.sensor.now_planes();
+  for (size_t j = 0; j < future_hash_.size(); ++j, plane += n)
+    sense_obstacles(occupancy, future_hash_[j], root, forward, left, plane, scratch_);
 }
 
 void ObstacleEnv::observe(float* obs) const {

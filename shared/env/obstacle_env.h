@@ -43,6 +43,10 @@ void validate(const ObstacleEnvConfig& c);  // throws std::invalid_argument with
 class ObstacleEnv : public Env {
  public:
   ObstacleEnv(const Database& db, const SearchIndex& index, ObstacleEnvConfig config = {});
+  // A copy is an independent world (the look-ahead planner plays copies); the spatial hashes
+  // point into their own env's obstacles, so they are rebuilt rather than copied.
+  ObstacleEnv(const ObstacleEnv& other);
+  ObstacleEnv& operator=(const ObstacleEnv&) = delete;
   const ObservationLayout& observation_layout() const override { return layout_; }
   void reset(std::mt19937_64& rng) override;
   void observe(float* obs) const override;
@@ -68,6 +72,9 @@ class ObstacleEnv : public Env {
   // Trajectory positions of a (normalized) action inside obstacles now (clamped like a step).
   int count_hits(const float* action12) const;
   void sense(float* out) const;  // the sensor slice alone
+  // Stops keeping the predicted obstacles of sensor.lookahead (a world that is stepped but never
+  // observed, like the planner's copies, saves that work); observe/sense then throw.
+  void drop_predicted_planes();
   const ObstacleEnvConfig& config() const { return config_; }
 
  private:
@@ -81,6 +88,10 @@ class ObstacleEnv : public Env {
   std::vector<int> start_frames_;
   std::vector<Obstacle> obstacles_;
   ObstacleHash hash_;
+  // sensor.lookahead: the obstacles moved on by each lookahead time, and their hashes.
+  std::vector<std::vector<Obstacle>> future_;
+  std::vector<ObstacleHash> future_hash_;
+  bool predicted_planes_ = true;
   mutable std::vector<int> scratch_;
   Vec3 goal_ = Vec3::Zero();
   int t_ = 0;

@@ -14,6 +14,9 @@ void validate(const SensorConfig& c) {
   if (!std::isfinite(c.forward_offset)) fail("forward_offset must be finite");
   if (c.subsamples < 1 || c.subsamples > 16) fail("subsamples must be in 1..16");
   if (!std::isfinite(c.velocity_scale)) fail("velocity_scale must be finite");
+  if (c.lookahead.size() > 8) fail("at most 8 lookahead planes");
+  for (float t : c.lookahead)
+    if (!(t > 0.0f) || !(t <= 5.0f)) fail("lookahead times must be in (0, 5] s");
 }
 
 Vec2 sensor_cell_center(const SensorConfig& c, int row, int col) {

@@ -28,7 +28,11 @@ struct SensorConfig {
   int subsamples = 3;
   bool velocity = false;       // add the two obstacle-velocity planes (off: the 81-value layout; measured no gain)
   float velocity_scale = 1.0f; // m/s -> observation
-  int planes() const { return velocity ? 3 : 1; }
+  // s: predicted occupancy planes. The look-ahead planner needs ~2 s of foresight (and fails when it
+  // assumes the obstacles stand still), so the policy is shown where the discs will be.
+  std::vector<float> lookahead = {0.5f, 1.0f, 1.5f};
+  int now_planes() const { return velocity ? 3 : 1; }
+  int planes() const { return now_planes() + static_cast<int>(lookahead.size()); }
   int size() const { return cells * cells * planes(); }
 };
 
@@ -37,7 +41,7 @@ void validate(const SensorConfig& c);  // throws std::invalid_argument with the 
 // Local cell-centre offset (x, z) of cell (row, col).
 Vec2 sensor_cell_center(const SensorConfig& c, int row, int col);
 
-// Fills out[c.size()] for a character at world ground position `root` (x, z) whose local +Z
+// Fills out[cells * cells * now_planes()] for a character at world ground position `root` (x, z) whose local +Z
 // points along world `forward` (unit, x z) and local +X along world `left`.
 // `scratch` avoids an allocation per call.
 void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,

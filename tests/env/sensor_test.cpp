@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "env_fixture.h"
@@ -13,8 +14,9 @@ using namespace mmrl;
 namespace {
 
 SensorConfig centred() {
-  SensorConfig s;  // 9 x 9 cells of 0.5 m, centred on the character
+  SensorConfig s;  // 9 x 9 cells of 0.5 m, centred on the character, occupancy now only
   s.forward_offset = 0.0f;
+  s.lookahead.clear();
   return s;
 }
 
@@ -100,7 +102,7 @@ TEST_CASE("sensor through the env: the observation's sensor slice follows the ma
   REQUIRE(layout.slices.size() == 3);
   REQUIRE(layout.slices[2].name == "sensor");
   REQUIRE(layout.slices[2].begin == 17);
-  REQUIRE(env.observation_size() == 17 + 81);  // occupancy only by default (velocity planes off)
+  REQUIRE(env.observation_size() == 17 + 81);  // occupancy now only (centred() has no lookahead)
   std::mt19937_64 rng(2);
   env.reset(rng);
   const int frame = env.matcher().frame();
@@ -137,6 +139,42 @@ TEST_CASE("sensor velocity planes: root-frame obstacle velocity, occupancy-weigh
   CHECK(s.size() == 81);
 }
 
+TEST_CASE("sensor lookahead planes: occupancy of the obstacles moved on, in the root frame now", "[env][sensor]") {
+  ObstacleEnvConfig c;
+  c.sensor = centred();
+  c.sensor.lookahead = {0.5f, 1.0f};
+  ObstacleEnv env(test::env_database(), test::env_index(), c);
+  REQUIRE(env.observation_size() == 17 + 3 * 81);
+  const std::string json = env.observation_layout().to_json();
+  CHECK(json.find("sensor_lookahead_0") != std::string::npos);
+  CHECK(json.find("sensor_lookahead_1") != std::string::npos);
+  std::mt19937_64 rng(2);
+  env.reset(rng);
+  env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);  // at the origin facing +Z: left = +x
+  // 2 m ahead and 2 m to the left, drifting right at 2 m/s: in front of the character after 1 s.
+  Obstacle o = disc(Vec2(2.0f, 2.0f), 0.4f);
+  o.velocity = Vec2(-2.0f, 0.0f);
+  env.set_scene({o}, Vec3(5.0f, 0.0f, 5.0f));
+  std::vector<float> obs(env.observation_size());
+  env.observe(obs.data());
+  const float* now = obs.data() + 17;
+  const float* half = now + 81;
+  const float* one = now + 162;
+  CHECK(now[8 * 9 + 8] == 1.0f);   // row 8 = 2 m ahead, col 8 = 2 m left
+  CHECK(now[8 * 9 + 4] == 0.0f);
+  CHECK(half[8 * 9 + 6] == 1.0f);  // 1 m left after 0.5 s
+  CHECK(half[8 * 9 + 8] == 0.0f);
+  CHECK(one[8 * 9 + 4] == 1.0f);   // straight ahead after 1 s
+  CHECK(one[8 * 9 + 8] == 0.0f);
+  // The default: 0.5, 1 and 1.5 s planes after the occupancy now; without lookahead the 81-value layout.
+  CHECK(ObstacleEnv(test::env_database(), test::env_index()).observation_size() == 17 + 4 * 81);
+  ObstacleEnvConfig plain;
+  plain.sensor.lookahead.clear();
+  ObstacleEnv now_only(test::env_database(), test::env_index(), plain);
+  CHECK(now_only.observation_size() == 17 + 81);
+  CHECK(now_only.observation_layout().to_json().find("lookahead") == std::string::npos);
+}
+
 TEST_CASE("sensor config errors are reported", "[env][sensor]") {
   SensorConfig s;
   s.cells = 0;
@@ -146,5 +184,10 @@ TEST_CASE("sensor config errors are reported", "[env][sensor]") {
   CHECK_THROWS_AS(validate(s), std::invalid_argument);
   s = SensorConfig{};
   s.subsamples = 0;
+  CHECK_THROWS_AS(validate(s), std::invalid_argument);
+  s = SensorConfig{};
+  s.lookahead = {0.5f, -1.0f};
+  CHECK_THROWS_AS(validate(s), std::invalid_argument);
+  s.lookahead = {std::nanf("")};
   CHECK_THROWS_AS(validate(s), std::invalid_argument);
 }

@@ -30,6 +30,17 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   CHECK_THROWS_WITH(config_from_json("{\"gamma\": \"high\"}"), Catch::Contains("gamma"));
   CHECK_THROWS_WITH(config_from_json("{\"gama\": 0.9}"), Catch::Contains("unknown key 'gama'"));
   CHECK_THROWS_WITH(config_from_json("{not json"), Catch::Contains("not valid JSON"));
+  PpoConfig t;
+  CHECK_THROWS_WITH(apply_override(t, "teacher=oracle"), Catch::Contains("teacher must be"));
+  t = PpoConfig{};
+  CHECK_THROWS_WITH(apply_override(t, "bc_coef=-1"), Catch::Contains("bc_coef"));
+  t = PpoConfig{};
+  CHECK_THROWS_WITH(apply_override(t, "teacher_momentum=2"), Catch::Contains("teacher_momentum"));
+  t = PpoConfig{};
+  apply_override(t, "teacher=planner");
+  apply_override(t, "bc_steps=500000");
+  CHECK(config_from_json(to_json(t)).teacher == "planner");
+  CHECK(config_from_json(to_json(t)).bc_steps == 500000);
 }
 
 TEST_CASE("configs/plane.json is the built-in default", "[ppo][config]") {

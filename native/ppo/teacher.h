@@ -1,0 +1,21 @@
+#pragma once
+// A teacher labels states with the action it would take; the trainer adds a behaviour-cloning
+// term that pulls the policy's mean towards those labels and fades out over `bc_steps`, after
+// which training is plain PPO. The states are the ones the policy itself visits (as in DAgger),
+// and the labels are fresh every iteration, so nothing but the weights carries over (resume stays exact).
+#include <functional>
+#include <string>
+
+#include "native/ppo/batch_env.h"
+
+namespace mmrl::ppo {
+
+// Writes count actions (count x 12, normalized env actions) for envs[0..count) of `batch`, now.
+using Teacher = std::function<void(BatchEnv& batch, const int* envs, int count, float* actions)>;
+
+// "planner": the look-ahead planner (shared/env/planner.h) in its cheaper teacher setting
+// (10 headings, one speed, 10 steps, PlannerConfig::momentum = `momentum`), spread over `threads`
+// threads. Throws on unknown names.
+Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f);
+
+}  // namespace mmrl::ppo

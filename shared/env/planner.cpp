@@ -1,0 +1,100 @@
+// Look-ahead planner for the obstacle task (see planner.h).
+#include "shared/env/planner.h"
+
+#include "shared/env/plane_env.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace mmrl {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+// The world the planner imagines: the env, with only what the config lets it know.
+ObstacleEnv imagined(const ObstacleEnv& env, const PlannerConfig& c) {
+  ObstacleEnv sim = env;
+  sim.drop_predicted_planes();  // stepped, never observed
+  if (!c.assume_static && !(c.sight > 0.0f)) return sim;
+  const Vec3 p = env.matcher().root_position();
+  std::vector<Obstacle> known;
+  for (Obstacle o : env.obstacles()) {
+    if (c.assume_static) o.velocity.setZero();
+    if (!(c.sight > 0.0f) || (o.position - Vec2(p.x(), p.z())).norm() - o.radius < c.sight) known.push_back(o);
+  }
+  sim.set_scene(std::move(known), env.goal());
+  return sim;
+}
+
+// Plays the baseline towards `subgoal` (world) for up to `horizon` steps in `sim`.
+float rollout_score(ObstacleEnv sim, const Vec3& subgoal, float speed, const PlannerConfig& c, float* first_action) {
+  BaselineConfig b;
+  b.max_speed = speed;
+  float action[ActionLayout::kSize];
+  for (int k = 0; k < c.horizon; ++k) {
+    baseline_action(sim.matcher(), subgoal, b, action);
+    if (k == 0)
+      for (int j = 0; j < ActionLayout::kSize; ++j) first_action[j] = action[j];
+    const StepInfo info = sim.step(action);
+    if (info.collision) return -c.collision_cost + static_cast<float>(k);
+    if (info.success) return 1.0f + static_cast<float>(c.horizon - k);
+    if (info.done) break;
+  }
+  return -sim.goal_local().norm();
+}
+
+}  // namespace
+
+void validate(const PlannerConfig& c) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("PlannerConfig: " + what); };
+  if (c.horizon < 1 || c.horizon > 1000) fail("horizon must be in 1..1000 steps");
+  if (c.speeds.empty() && !c.stop_candidate) fail("no candidate: give speeds or the stop candidate");
+  if (!c.speeds.empty() && c.heading_offsets_deg.empty()) fail("speeds need heading offsets");
+  for (float s : c.speeds)
+    if (!(s > 0.0f) || !std::isfinite(s)) fail("speeds must be > 0");
+  for (float h : c.heading_offsets_deg)
+    if (!std::isfinite(h)) fail("heading offsets must be finite");
+  if (!(c.subgoal_distance > 0.0f) || !std::isfinite(c.subgoal_distance)) fail("subgoal_distance must be > 0");
+  if (!std::isfinite(c.collision_cost) || !std::isfinite(c.sight)) fail("collision_cost and sight must be finite");
+  if (!(c.momentum >= 0.0f) || !(c.momentum < 1.0f)) fail("momentum must be in [0, 1) (below the success score)");
+}
+
+void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* action12) {
+  validate(c);
+  const ObstacleEnv world = imagined(env, c);
+  const Vec3 pos = env.matcher().root_position();
+  const Vec3 to_goal = env.goal() - pos;
+  const float bearing = std::atan2(to_goal.x(), to_goal.z());
+  float best = -std::numeric_limits<float>::infinity();
+  float candidate[ActionLayout::kSize];
+  // Heading of the current motion (database root velocity of the frame playing), world frame.
+  const Vec3 v = env.matcher().root_rotation() * env.matcher().database().root_velocities[env.matcher().frame()];
+  const Vec2 motion(v.x(), v.z());
+  const bool moving = c.momentum > 0.0f && motion.norm() > 0.2f;
+  auto consider = [&](const Vec3& subgoal, float speed) {
+    float s = rollout_score(world, subgoal, speed, c, candidate);
+    const Vec2 dir(subgoal.x() - pos.x(), subgoal.z() - pos.z());
+    if (moving && s > -c.collision_cost * 0.5f && dir.norm() > 1e-3f)
+      s += c.momentum * dir.normalized().dot(motion.normalized());
+    if (s > best) {
+      best = s;
+      for (int j = 0; j < ActionLayout::kSize; ++j) action12[j] = candidate[j];
+    }
+  };
+  for (float speed : c.speeds)
+    for (float off : c.heading_offsets_deg) {
+      const float h = bearing + off * kPi / 180.0f;
+      const Vec3 subgoal = off == 0.0f ? env.goal() : pos + Vec3(std::sin(h), 0.0f, std::cos(h)) * c.subgoal_distance;
+      consider(subgoal, speed);
+    }
+  if (c.stop_candidate) consider(pos, 0.0f);
+  // What the env would play anyway (it clamps to the database's range); a teacher's label is then
+  // the executed action, not a request beyond what the database holds.
+  float clamped[ActionLayout::kSize];
+  if (sanitize_action(env.matcher().database(), action12, clamped))
+    for (int j = 0; j < ActionLayout::kSize; ++j) action12[j] = clamped[j];
+}
+
+}  // namespace mmrl
