@@ -12,6 +12,7 @@
 using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
+using mmrl::test::disc;
 
 namespace {
 
@@ -20,13 +21,6 @@ std::vector<float> current_trajectory(const ObstacleEnv& env) {
   return std::vector<float>(f + feature::kTrajectoryBegin, f + feature::kDims);
 }
 
-Obstacle disc(const Vec2& p, float r, const Vec2& v = Vec2::Zero()) {
-  Obstacle o;
-  o.position = p;
-  o.velocity = v;
-  o.radius = r;
-  return o;
-}
 
 // A start with the character walking (so its trajectory points lie ahead of it).
 ObstacleEnv& walking_start(ObstacleEnv& env, uint64_t seed) {

@@ -9,16 +9,9 @@
 using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
+using mmrl::test::disc;
 
 namespace {
-
-Obstacle disc(const Vec2& p, float r, const Vec2& v = Vec2::Zero()) {
-  Obstacle o;
-  o.position = p;
-  o.velocity = v;
-  o.radius = r;
-  return o;
-}
 
 // Walking start at the origin facing +Z, one disc on the straight line to a goal 5 m ahead.
 ObstacleEnv blocked_scene() {

@@ -10,6 +10,7 @@
 #include "shared/env/sensor.h"
 
 using namespace mmrl;
+using mmrl::test::disc;
 
 namespace {
 
@@ -31,12 +32,6 @@ std::vector<float> sense(const SensorConfig& s, const std::vector<Obstacle>& obs
   return out;
 }
 
-Obstacle disc(const Vec2& p, float r) {
-  Obstacle o;
-  o.position = p;
-  o.radius = r;
-  return o;
-}
 
 }  // namespace
 
