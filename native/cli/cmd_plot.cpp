@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "native/cli/commands.h"
 #include "native/ppo/plot_script.h"
 
@@ -17,6 +19,19 @@ struct PlotArgs { std::vector<std::string> runs; std::string out; };
 
 void run_plot(const PlotArgs& a) {
   std::vector<mmrl::ppo::PlotRun> runs;
+  // The heading names the task when every run's config.json agrees on it.
+  std::string task;
+  bool first = true;
+  for (const auto& r : a.runs) {
+    std::string env;
+    std::ifstream config(r + "/config.json");
+    if (config) {
+      const nlohmann::json j = nlohmann::json::parse(config, nullptr, false);
+      if (j.is_object() && j.contains("env") && j["env"].is_string()) env = j["env"].get<std::string>();
+    }
+    task = first ? env : (task == env ? task : "");
+    first = false;
+  }
   for (const auto& r : a.runs) {
     const std::string csv = r + "/log.csv";
     if (!fs::exists(csv)) throw std::runtime_error("plot: " + r + " has no log.csv");
@@ -26,7 +41,7 @@ void run_plot(const PlotArgs& a) {
   fs::create_directories(out);
   const std::string png = fs::absolute(out / "curves.png").string(), svg = fs::absolute(out / "curves.svg").string();
   const std::string script = (out / "curves.gp").string();
-  { std::ofstream(script) << mmrl::ppo::curves_script(runs, png, svg); }
+  { std::ofstream(script) << mmrl::ppo::curves_script(runs, png, svg, task); }
   const std::string cmd = "gnuplot '" + script + "'";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot: gnuplot failed on " + script);
   std::printf("wrote %s and %s (script %s)\n", png.c_str(), svg.c_str(), script.c_str());

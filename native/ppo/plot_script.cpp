@@ -23,8 +23,9 @@ void panel(std::ostringstream& s, const std::vector<PlotRun>& runs, int x, int y
   s << "\n";
 }
 
-void body(std::ostringstream& s, const std::vector<PlotRun>& runs) {
-  s << "set multiplot layout 2,2 title 'PPO + motion matching: plane task'\n";
+void body(std::ostringstream& s, const std::vector<PlotRun>& runs, const std::string& task) {
+  s << "set multiplot layout 2,2 title " << quoted("PPO + motion matching" + (task.empty() ? "" : ": " + task + " task"))
+    << "\n";
   panel(s, runs, 2, 4, "env steps", "mean episode return", "return vs steps");
   panel(s, runs, 3, 4, "wall time (s)", "mean episode return", "return vs wall time");
   panel(s, runs, 2, 5, "env steps", "success ratio", "success vs steps");
@@ -34,14 +35,15 @@ void body(std::ostringstream& s, const std::vector<PlotRun>& runs) {
 
 }  // namespace
 
-std::string curves_script(const std::vector<PlotRun>& runs, const std::string& png_path, const std::string& svg_path) {
+std::string curves_script(const std::vector<PlotRun>& runs, const std::string& png_path, const std::string& svg_path,
+                          const std::string& task) {
   std::ostringstream s;
   s << "# written by `mmrl plot`; run with: gnuplot <this file>\n"
        "set datafile separator ','\nset grid\nset key bottom right\n";
   s << "set terminal pngcairo size 1400,900 font 'Sans,11'\nset output " << quoted(png_path) << "\n";
-  body(s, runs);
+  body(s, runs, task);
   s << "set terminal svg size 1400,900 dynamic font 'Sans,11'\nset output " << quoted(svg_path) << "\n";
-  body(s, runs);
+  body(s, runs, task);
   s << "set output\n";
   return s.str();
 }
