@@ -77,7 +77,6 @@ struct Trainer::Impl {
   // Teacher labels of this iteration: raw observations and the teacher's actions in unit space.
   Teacher teacher;
   std::vector<float> bc_raw_obs, bc_u;
-  int bc_rows = 0;
 
   // Weight of the behaviour-cloning term now (0: no teacher, or its phase is over).
   double bc_weight() const {
@@ -182,7 +181,7 @@ IterationStats Trainer::iterate() {
   // Teacher: per step, a rotating set of envs is labelled (teacher_labels spread over the rollout).
   const double bc_weight = m.bc_weight();
   const int labels_per_step = bc_weight > 0 ? std::min(n, (c.teacher_labels + T - 1) / T) : 0;
-  m.bc_rows = 0;
+  int bc_rows = 0;
   m.bc_raw_obs.resize(static_cast<size_t>(labels_per_step) * T * d);
   m.bc_u.resize(static_cast<size_t>(labels_per_step) * T * A);
   std::vector<int> label_envs(labels_per_step);
@@ -195,11 +194,11 @@ IterationStats Trainer::iterate() {
       const auto t_teacher = Clock::now();
       for (int k = 0; k < labels_per_step; ++k) label_envs[k] = (t * labels_per_step + k) % n;
       m.teacher(*m.env, label_envs.data(), labels_per_step, label_actions.data());
-      for (int k = 0; k < labels_per_step; ++k, ++m.bc_rows) {
+      for (int k = 0; k < labels_per_step; ++k, ++bc_rows) {
         const float* o = &m.raw_obs[static_cast<size_t>(label_envs[k]) * d];
-        std::copy(o, o + d, &m.bc_raw_obs[static_cast<size_t>(m.bc_rows) * d]);
+        std::copy(o, o + d, &m.bc_raw_obs[static_cast<size_t>(bc_rows) * d]);
         for (int j = 0; j < A; ++j)
-          m.bc_u[static_cast<size_t>(m.bc_rows) * A + j] =
+          m.bc_u[static_cast<size_t>(bc_rows) * A + j] =
               std::clamp((label_actions[k * A + j] - m.action_offset[j]) / m.action_scale[j], -5.0f, 5.0f);
       }
       teacher_seconds += seconds_since(t_teacher);
@@ -264,13 +263,18 @@ IterationStats Trainer::iterate() {
   std::vector<int64_t> order(B);
   std::iota(order.begin(), order.end(), 0);
   // Teacher labels, normalized with the statistics the rollout ended with; a share per minibatch.
-  std::vector<float> bc_obs(static_cast<size_t>(m.bc_rows) * d);
-  if (m.bc_rows > 0) m.norm.normalize(m.bc_raw_obs.data(), bc_obs.data(), m.bc_rows);
-  const torch::Tensor b_bc_obs = as_tensor(bc_obs.data(), {m.bc_rows, d});
-  const torch::Tensor b_bc_u = as_tensor(m.bc_u.data(), {m.bc_rows, A});
-  const int64_t bc_mb = m.bc_rows / c.num_minibatches;
-  std::vector<int64_t> bc_order(m.bc_rows);
+  std::vector<float> bc_obs(static_cast<size_t>(bc_rows) * d);
+  if (bc_rows > 0) m.norm.normalize(m.bc_raw_obs.data(), bc_obs.data(), bc_rows);
+  const torch::Tensor b_bc_obs = as_tensor(bc_obs.data(), {bc_rows, d});
+  const torch::Tensor b_bc_u = as_tensor(m.bc_u.data(), {bc_rows, A});
+  const int64_t bc_mb = bc_rows / c.num_minibatches;
+  std::vector<int64_t> bc_order(bc_rows);
   std::iota(bc_order.begin(), bc_order.end(), 0);
+  // Squared error of the policy mean against the teacher (unit space) on the mb-th share of the labels.
+  auto bc_loss = [&](int mb) {
+    const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
+    return (m.agent->mean(b_bc_obs.index_select(0, bidx)) - b_bc_u.index_select(0, bidx)).pow(2).sum(1).mean();
+  };
   double sum_bc = 0;
   double sum_pl = 0, sum_vl = 0, sum_kl = 0, sum_cf = 0, sum_ent = 0;
   int updates = 0;
@@ -293,10 +297,8 @@ IterationStats Trainer::iterate() {
       const torch::Tensor v_loss = value_loss(new_value, b_values.index_select(0, idx),
                                               b_returns.index_select(0, idx), c.clip_coef, c.clip_vloss);
       torch::Tensor loss = pg.loss - c.ent_coef * entropy + c.vf_coef * v_loss;
-      if (bc_mb > 0) {  // behaviour cloning towards the teacher (squared error of the mean, unit space)
-        const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
-        const torch::Tensor bc = (m.agent->mean(b_bc_obs.index_select(0, bidx)) - b_bc_u.index_select(0, bidx))
-                                     .pow(2).sum(1).mean();
+      if (bc_mb > 0) {  // behaviour cloning towards the teacher
+        const torch::Tensor bc = bc_loss(mb);
         loss = loss + bc_weight * bc;
         sum_bc += bc.item<double>();
       }
@@ -321,11 +323,8 @@ IterationStats Trainer::iterate() {
   for (int epoch = 0; bc_mb > 0 && epoch < c.bc_extra_epochs; ++epoch) {
     std::shuffle(bc_order.begin(), bc_order.end(), m.rng);
     for (int mb = 0; mb < c.num_minibatches; ++mb) {
-      const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
-      const torch::Tensor bc =
-          (m.agent->mean(b_bc_obs.index_select(0, bidx)) - b_bc_u.index_select(0, bidx)).pow(2).sum(1).mean();
       m.optimizer->zero_grad();
-      (bc_weight * bc).backward();
+      (bc_weight * bc_loss(mb)).backward();
       torch::nn::utils::clip_grad_norm_(m.agent->parameters(), c.max_grad_norm);
       m.optimizer->step();
     }
