@@ -1,17 +1,19 @@
 #include "native/ppo/planner_controller.h"
 
-#include <stdexcept>
+#include <numeric>
+#include <vector>
+
+#include "native/ppo/teacher.h"
 
 namespace mmrl::ppo {
 
+// The teacher's planner, asked for every env of the batch (one thread, as evaluation timings assume).
 Controller planner_controller(PlannerConfig config) {
-  validate(config);
-  return [config](BatchEnv& batch, const float*, int n, float* actions) {
-    for (int i = 0; i < n; ++i) {
-      const auto* env = dynamic_cast<const ObstacleEnv*>(batch.env(i));
-      if (!env) throw std::runtime_error("the planner controller needs obstacle envs (--env obstacles)");
-      planner_action(*env, config, actions + i * BatchEnv::action_size());
-    }
+  const Teacher plan = planner_teacher(std::move(config), 1);
+  return [plan](BatchEnv& batch, const float*, int n, float* actions) {
+    std::vector<int> envs(n);
+    std::iota(envs.begin(), envs.end(), 0);
+    plan(batch, envs.data(), n, actions);
   };
 }
 

@@ -5,10 +5,7 @@
 #include <thread>
 #include <vector>
 
-#include "shared/env/planner.h"
-
 namespace mmrl::ppo {
-namespace {
 
 Teacher planner_teacher(PlannerConfig config, int threads) {
   validate(config);
@@ -16,7 +13,7 @@ Teacher planner_teacher(PlannerConfig config, int threads) {
     std::vector<const ObstacleEnv*> targets(count);
     for (int k = 0; k < count; ++k) {
       targets[k] = dynamic_cast<const ObstacleEnv*>(batch.env(envs[k]));
-      if (!targets[k]) throw std::runtime_error("teacher 'planner' needs obstacle envs (--env obstacles)");
+      if (!targets[k]) throw std::runtime_error("the planner needs obstacle envs (--env obstacles)");
     }
     // Each label plays its own copies of one env: independent, so the split cannot change a label.
     auto work = [&](int begin, int end) {
@@ -29,8 +26,6 @@ Teacher planner_teacher(PlannerConfig config, int threads) {
     for (std::thread& th : pool) th.join();
   };
 }
-
-}  // namespace
 
 Teacher make_teacher(const std::string& name, int threads, float momentum) {
   if (name == "planner") {

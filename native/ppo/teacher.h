@@ -7,11 +7,15 @@
 #include <string>
 
 #include "native/ppo/batch_env.h"
+#include "shared/env/planner.h"
 
 namespace mmrl::ppo {
 
 // Writes count actions (count x 12, normalized env actions) for envs[0..count) of `batch`, now.
 using Teacher = std::function<void(BatchEnv& batch, const int* envs, int count, float* actions)>;
+
+// The look-ahead planner with `config`, spread over `threads` threads; obstacle envs only.
+Teacher planner_teacher(PlannerConfig config, int threads);
 
 // "planner": the look-ahead planner (shared/env/planner.h) in its cheaper teacher setting
 // (10 headings, one speed, 10 steps, PlannerConfig::momentum = `momentum`), spread over `threads`
