@@ -191,12 +191,10 @@ void ObstacleEnv::sense(float* out) const {
              left = Vec2(l.x(), l.z()).normalized();
   sense_obstacles(config_.sensor, hash_, root, forward, left, out, scratch_);
   // Predicted planes: occupancy only, same grid (in the root frame now) over the moved obstacles.
-  SensorConfig occupancy = config_.sensor;
-  occupancy.velocity = false;
   const int n = config_.sensor.cells * config_.sensor.cells;
   float* plane = out + n * config_.sensor.now_planes();
   for (size_t j = 0; j < future_hash_.size(); ++j, plane += n)
-    sense_obstacles(occupancy, future_hash_[j], root, forward, left, plane, scratch_);
+    sense_occupancy(config_.sensor, future_hash_[j], root, forward, left, plane, scratch_);
 }
 
 void ObstacleEnv::observe(float* obs) const {

@@ -24,8 +24,11 @@ Vec2 sensor_cell_center(const SensorConfig& c, int row, int col) {
   return Vec2((col - mid) * c.cell_size, (row - mid) * c.cell_size + c.forward_offset);
 }
 
-void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,
-                     const Vec2& left, float* out, std::vector<int>& near) {
+namespace {
+
+// The occupancy plane, and the two velocity planes when `velocity`.
+void sense_planes(const SensorConfig& c, bool velocity, const ObstacleHash& hash, const Vec2& root,
+                  const Vec2& forward, const Vec2& left, float* out, std::vector<int>& near) {
   const std::vector<Obstacle>& obs = hash.obstacles();
   auto to_world = [&](const Vec2& local) { return root + left * local.x() + forward * local.y(); };
   const float half_grid = 0.5f * c.cells * c.cell_size;
@@ -55,7 +58,7 @@ void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2
       }
       float value = 0.0f;
       Vec2 vel = Vec2::Zero();
-      if (full && !c.velocity) {
+      if (full && !velocity) {
         value = 1.0f;
       } else if (n > 0) {
         int inside = 0;
@@ -78,12 +81,24 @@ void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2
       }
       const int i = row * c.cells + col;
       out[i] = value;
-      if (c.velocity) {
+      if (velocity) {
         const Vec2 lv = local_velocity(vel);
         out[n_cells + i] = lv.x();
         out[2 * n_cells + i] = lv.y();
       }
     }
+}
+
+}  // namespace
+
+void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,
+                     const Vec2& left, float* out, std::vector<int>& scratch) {
+  sense_planes(c, c.velocity, hash, root, forward, left, out, scratch);
+}
+
+void sense_occupancy(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,
+                     const Vec2& left, float* out, std::vector<int>& scratch) {
+  sense_planes(c, false, hash, root, forward, left, out, scratch);
 }
 
 }  // namespace mmrl

@@ -46,5 +46,8 @@ Vec2 sensor_cell_center(const SensorConfig& c, int row, int col);
 // `scratch` avoids an allocation per call.
 void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,
                      const Vec2& left, float* out, std::vector<int>& scratch);
+// The occupancy plane alone (cells * cells values), whatever c.velocity says: the predicted planes.
+void sense_occupancy(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,
+                     const Vec2& left, float* out, std::vector<int>& scratch);
 
 }  // namespace mmrl
