@@ -12,6 +12,7 @@
 #include "native/ppo/planner_controller.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
+#include "shared/env/curriculum.h"
 
 namespace {
 
@@ -40,7 +41,7 @@ void run_eval(const EvalArgs& a) {
   const SearchIndex index(db);
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
   auto batch = ppo::make_task_batch(env, db, index, a.episodes, {true, false});
-  batch->set_level(10);
+  batch->set_level(kCurriculumMaxLevel);
   ppo::Controller controller;
   std::string label;
   if (policy) {

@@ -19,22 +19,17 @@ struct PlotArgs { std::vector<std::string> runs; std::string out; };
 
 void run_plot(const PlotArgs& a) {
   std::vector<mmrl::ppo::PlotRun> runs;
-  // The heading names the task when every run's config.json agrees on it.
-  std::string task;
-  bool first = true;
+  std::string task;  // named in the heading when every run's config.json agrees on it
   for (const auto& r : a.runs) {
+    const std::string csv = r + "/log.csv";
+    if (!fs::exists(csv)) throw std::runtime_error("plot: " + r + " has no log.csv");
     std::string env;
     std::ifstream config(r + "/config.json");
     if (config) {
       const nlohmann::json j = nlohmann::json::parse(config, nullptr, false);
       if (j.is_object() && j.contains("env") && j["env"].is_string()) env = j["env"].get<std::string>();
     }
-    task = first ? env : (task == env ? task : "");
-    first = false;
-  }
-  for (const auto& r : a.runs) {
-    const std::string csv = r + "/log.csv";
-    if (!fs::exists(csv)) throw std::runtime_error("plot: " + r + " has no log.csv");
+    task = runs.empty() ? env : (task == env ? task : "");
     runs.push_back({fs::absolute(csv).string(), fs::path(r).lexically_normal().filename().string()});
   }
   const fs::path out = a.out.empty() ? fs::path(a.runs[0]) : fs::path(a.out);
