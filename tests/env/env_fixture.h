@@ -1,7 +1,9 @@
 #pragma once
 // One small default database (3 minutes, synthesized) and its index, shared by the env tests.
 #include "shared/db/database_sources.h"
-#include "shared/env/obstacle_field.h"
+#include <random>
+
+#include "shared/env/obstacle_env.h"
 #include "shared/search/search.h"
 
 namespace mmrl::test {
@@ -23,6 +25,16 @@ inline Obstacle disc(const Vec2& p, float r, const Vec2& v = Vec2::Zero()) {
 inline const SearchIndex& env_index() {
   static const SearchIndex index(env_database());
   return index;
+}
+
+// A start with the character walking (so its trajectory points lie ahead of it): reset with seed,
+// seed + 1, ... until the frame playing moves faster than 0.8 m/s.
+inline ObstacleEnv& walking_start(ObstacleEnv& env, uint64_t seed) {
+  for (uint64_t s = seed;; ++s) {
+    std::mt19937_64 rng(s);
+    env.reset(rng);
+    if (env.matcher().database().root_velocities[env.matcher().frame()].norm() > 0.8f) return env;
+  }
 }
 
 }  // namespace mmrl::test

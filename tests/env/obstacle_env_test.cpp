@@ -13,6 +13,7 @@ using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
 using mmrl::test::disc;
+using mmrl::test::walking_start;
 
 namespace {
 
@@ -22,14 +23,6 @@ std::vector<float> current_trajectory(const ObstacleEnv& env) {
 }
 
 
-// A start with the character walking (so its trajectory points lie ahead of it).
-ObstacleEnv& walking_start(ObstacleEnv& env, uint64_t seed) {
-  for (uint64_t s = seed;; ++s) {
-    std::mt19937_64 rng(s);
-    env.reset(rng);
-    if (env.matcher().database().root_velocities[env.matcher().frame()].norm() > 0.8f) return env;
-  }
-}
 
 }  // namespace
 

@@ -16,11 +16,7 @@ namespace {
 // Walking start at the origin facing +Z, one disc on the straight line to a goal 5 m ahead.
 ObstacleEnv blocked_scene() {
   ObstacleEnv env(env_database(), env_index());
-  for (uint64_t s = 1;; ++s) {
-    std::mt19937_64 rng(s);
-    env.reset(rng);
-    if (env.matcher().database().root_velocities[env.matcher().frame()].norm() > 0.8f) break;
-  }
+  mmrl::test::walking_start(env, 1);
   env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);
   env.set_scene({disc(Vec2(0.0f, 2.5f), 0.6f)}, Vec3(0.0f, 0.0f, 5.0f));
   return env;
