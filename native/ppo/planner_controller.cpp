@@ -13,7 +13,7 @@ Controller planner_controller(PlannerConfig config) {
   return [plan](BatchEnv& batch, const float*, int n, float* actions) {
     std::vector<int> envs(n);
     std::iota(envs.begin(), envs.end(), 0);
-    plan(batch, envs.data(), n, actions);
+    plan(batch, envs.data(), n, actions, nullptr);
   };
 }
 

@@ -27,6 +27,7 @@ void for_each_field(Config& c, F&& f) {
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("bc_extra_epochs", c.bc_extra_epochs); f("teacher_momentum", c.teacher_momentum);
+  f("teacher_agree", c.teacher_agree); f("teacher_buffer", c.teacher_buffer); f("bc_batch", c.bc_batch);
 }
 
 template <class T>
@@ -137,6 +138,9 @@ void validate(const PpoConfig& c) {
   need(c.bc_steps >= 0, "bc_steps must be >= 0");
   need(c.bc_extra_epochs >= 0, "bc_extra_epochs must be >= 0");
   need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
+  need(c.teacher_agree >= 0 && std::isfinite(c.teacher_agree), "teacher_agree must be >= 0");
+  need(c.teacher_buffer >= 0, "teacher_buffer must be >= 0");
+  need(c.bc_batch >= 0, "bc_batch must be >= 0");
 }
 
 }  // namespace mmrl::ppo

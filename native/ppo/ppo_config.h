@@ -54,6 +54,11 @@ struct PpoConfig {
   int64_t bc_steps = 1000000;
   int bc_extra_epochs = 0;  // cloning-only passes over the labels after each PPO update
   float teacher_momentum = 0.0f;  // planner: bonus for keeping the current heading (PlannerConfig::momentum)
+  float teacher_agree = 0.0f;  // planner: PlannerConfig::hint_tolerance, the student's action as the hint
+  // DAgger's aggregation: > 0 keeps the last teacher_buffer labels across iterations (a ring) and the
+  // cloning term samples bc_batch of them per minibatch; 0 uses this iteration's labels only.
+  int teacher_buffer = 0;
+  int bc_batch = 0;  // rows per minibatch from the buffer (0: teacher_labels / num_minibatches)
 };
 
 std::string to_json(const PpoConfig& c);                 // pretty JSON

@@ -9,7 +9,7 @@ namespace mmrl::ppo {
 
 Teacher planner_teacher(PlannerConfig config, int threads) {
   validate(config);
-  return [config, threads](BatchEnv& batch, const int* envs, int count, float* actions) {
+  return [config, threads](BatchEnv& batch, const int* envs, int count, float* actions, const float* hints) {
     std::vector<const ObstacleEnv*> targets(count);
     for (int k = 0; k < count; ++k) {
       targets[k] = dynamic_cast<const ObstacleEnv*>(batch.env(envs[k]));
@@ -17,7 +17,8 @@ Teacher planner_teacher(PlannerConfig config, int threads) {
     }
     // Each label plays its own copies of one env: independent, so the split cannot change a label.
     auto work = [&](int begin, int end) {
-      for (int k = begin; k < end; ++k) planner_action(*targets[k], config, actions + k * BatchEnv::action_size());
+      for (int k = begin; k < end; ++k) planner_action(*targets[k], config, actions + k * BatchEnv::action_size(),
+                                                 hints ? hints + k * BatchEnv::action_size() : nullptr);
     };
     const int t = std::max(1, std::min(threads, count));
     std::vector<std::thread> pool;
@@ -27,10 +28,11 @@ Teacher planner_teacher(PlannerConfig config, int threads) {
   };
 }
 
-Teacher make_teacher(const std::string& name, int threads, float momentum) {
+Teacher make_teacher(const std::string& name, int threads, float momentum, float agree) {
   if (name == "planner") {
     PlannerConfig c;
     c.momentum = momentum;
+    c.hint_tolerance = agree;
     c.heading_offsets_deg = {0, 30, -30, 60, -60, 90, -90, 135, -135, 180};
     c.speeds = {1.6f};
     return planner_teacher(c, threads);

@@ -12,14 +12,15 @@
 namespace mmrl::ppo {
 
 // Writes count actions (count x 12, normalized env actions) for envs[0..count) of `batch`, now.
-using Teacher = std::function<void(BatchEnv& batch, const int* envs, int count, float* actions)>;
+// `hints` (count x 12, may be null): the student's actions there (PlannerConfig::hint_tolerance).
+using Teacher = std::function<void(BatchEnv& batch, const int* envs, int count, float* actions, const float* hints)>;
 
 // The look-ahead planner with `config`, spread over `threads` threads; obstacle envs only.
 Teacher planner_teacher(PlannerConfig config, int threads);
 
 // "planner": the look-ahead planner (shared/env/planner.h) in its cheaper teacher setting
-// (10 headings, one speed, 10 steps, PlannerConfig::momentum = `momentum`), spread over `threads`
-// threads. Throws on unknown names.
-Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f);
+// (10 headings, one speed, 10 steps, PlannerConfig::momentum = `momentum`, hint_tolerance =
+// `agree`), spread over `threads` threads. Throws on unknown names.
+Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f, float agree = 0.0f);
 
 }  // namespace mmrl::ppo

@@ -77,6 +77,21 @@ struct Trainer::Impl {
   // Teacher labels of this iteration: raw observations and the teacher's actions in unit space.
   Teacher teacher;
   std::vector<float> bc_raw_obs, bc_u;
+  // Aggregated labels (teacher_buffer > 0): a ring of raw observations and unit actions.
+  std::vector<float> agg_raw_obs, agg_u;
+  int64_t agg_rows = 0, agg_next = 0;
+
+  void aggregate(int rows) {
+    const int64_t cap = cfg.teacher_buffer;
+    agg_raw_obs.resize(static_cast<size_t>(cap) * d);
+    agg_u.resize(static_cast<size_t>(cap) * A);
+    for (int r = 0; r < rows; ++r) {
+      std::copy_n(&bc_raw_obs[static_cast<size_t>(r) * d], d, &agg_raw_obs[static_cast<size_t>(agg_next) * d]);
+      std::copy_n(&bc_u[static_cast<size_t>(r) * A], A, &agg_u[static_cast<size_t>(agg_next) * A]);
+      agg_next = (agg_next + 1) % cap;
+      agg_rows = std::min(agg_rows + 1, cap);
+    }
+  }
 
   // Weight of the behaviour-cloning term now (0: no teacher, or its phase is over).
   double bc_weight() const {
@@ -142,7 +157,8 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.action_scale.resize(Impl::A);
   m.env->action_affine(m.action_offset.data(), m.action_scale.data());
   m.env_actions.resize(static_cast<size_t>(m.n) * Impl::A);
-  if (!config.teacher.empty()) m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum);
+  if (!config.teacher.empty())
+    m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum, config.teacher_agree);
 }
 
 Trainer::~Trainer() = default;
@@ -185,15 +201,24 @@ IterationStats Trainer::iterate() {
   m.bc_raw_obs.resize(static_cast<size_t>(labels_per_step) * T * d);
   m.bc_u.resize(static_cast<size_t>(labels_per_step) * T * A);
   std::vector<int> label_envs(labels_per_step);
-  std::vector<float> label_actions(static_cast<size_t>(labels_per_step) * A);
+  std::vector<float> label_actions(static_cast<size_t>(labels_per_step) * A), label_hints(label_actions.size());
   double teacher_seconds = 0;
 
   m.env->reset(iteration_seed(c.seed, m.iteration), m.raw_obs.data());
   for (int t = 0; t < T; ++t) {
+    float* obs_t = &m.obs[static_cast<size_t>(t) * n * d];
+    m.norm.update(m.raw_obs.data(), n);
+    m.norm.normalize(m.raw_obs.data(), obs_t, n);
+    m.forward(obs_t, n, mean.data(), &m.values[static_cast<size_t>(t) * n]);
+    // The teacher labels the state the policy acts in, told (for PlannerConfig::hint_tolerance) what
+    // the policy's mean would do there.
     if (labels_per_step > 0) {
       const auto t_teacher = Clock::now();
-      for (int k = 0; k < labels_per_step; ++k) label_envs[k] = (t * labels_per_step + k) % n;
-      m.teacher(*m.env, label_envs.data(), labels_per_step, label_actions.data());
+      for (int k = 0; k < labels_per_step; ++k) {
+        label_envs[k] = (t * labels_per_step + k) % n;
+        m.to_env_actions(&mean[static_cast<size_t>(label_envs[k]) * A], 1, &label_hints[static_cast<size_t>(k) * A]);
+      }
+      m.teacher(*m.env, label_envs.data(), labels_per_step, label_actions.data(), label_hints.data());
       for (int k = 0; k < labels_per_step; ++k, ++bc_rows) {
         const float* o = &m.raw_obs[static_cast<size_t>(label_envs[k]) * d];
         std::copy(o, o + d, &m.bc_raw_obs[static_cast<size_t>(bc_rows) * d]);
@@ -203,10 +228,6 @@ IterationStats Trainer::iterate() {
       }
       teacher_seconds += seconds_since(t_teacher);
     }
-    float* obs_t = &m.obs[static_cast<size_t>(t) * n * d];
-    m.norm.update(m.raw_obs.data(), n);
-    m.norm.normalize(m.raw_obs.data(), obs_t, n);
-    m.forward(obs_t, n, mean.data(), &m.values[static_cast<size_t>(t) * n]);
 
     float* act_t = &m.actions[static_cast<size_t>(t) * n * A];
     for (int i = 0; i < n; ++i) {
@@ -249,6 +270,7 @@ IterationStats Trainer::iterate() {
   compute_gae(m.rewards.data(), m.values.data(), m.dones.data(), m.last_values.data(), T, n, c.gamma,
               c.gae_lambda, m.advantages.data(), m.returns.data());
   st.rollout_seconds = seconds_since(t_rollout);
+  if (c.teacher_buffer > 0 && bc_rows > 0) m.aggregate(bc_rows);
 
   // ---- Update: minibatch epochs of the clipped objective.
   const auto t_update = Clock::now();
@@ -262,14 +284,26 @@ IterationStats Trainer::iterate() {
   const int64_t mb_size = B / c.num_minibatches;
   std::vector<int64_t> order(B);
   std::iota(order.begin(), order.end(), 0);
-  // Teacher labels, normalized with the statistics the rollout ended with; a share per minibatch.
-  std::vector<float> bc_obs(static_cast<size_t>(bc_rows) * d);
-  if (bc_rows > 0) m.norm.normalize(m.bc_raw_obs.data(), bc_obs.data(), bc_rows);
-  const torch::Tensor b_bc_obs = as_tensor(bc_obs.data(), {bc_rows, d});
-  const torch::Tensor b_bc_u = as_tensor(m.bc_u.data(), {bc_rows, A});
-  const int64_t bc_mb = bc_rows / c.num_minibatches;
-  std::vector<int64_t> bc_order(bc_rows);
+  // Teacher labels, normalized with the statistics the rollout ended with: this iteration's, a share
+  // per minibatch, or (aggregation) bc_batch rows drawn from every label kept so far.
+  const bool aggregated = c.teacher_buffer > 0 && bc_rows > 0;
+  const int64_t src_rows = aggregated ? m.agg_rows : bc_rows;
+  const float* src_raw = aggregated ? m.agg_raw_obs.data() : m.bc_raw_obs.data();
+  float* src_u = aggregated ? m.agg_u.data() : m.bc_u.data();
+  std::vector<float> bc_obs(static_cast<size_t>(src_rows) * d);
+  if (src_rows > 0) m.norm.normalize(src_raw, bc_obs.data(), static_cast<int>(src_rows));
+  const torch::Tensor b_bc_obs = as_tensor(bc_obs.data(), {src_rows, d});
+  const torch::Tensor b_bc_u = as_tensor(src_u, {src_rows, A});
+  const int64_t bc_mb = !aggregated ? bc_rows / c.num_minibatches
+                                    : std::min<int64_t>(src_rows, c.bc_batch > 0 ? c.bc_batch : c.teacher_labels / c.num_minibatches);
+  std::vector<int64_t> bc_order(aggregated ? bc_mb * c.num_minibatches : bc_rows);
   std::iota(bc_order.begin(), bc_order.end(), 0);
+  // Per epoch: a permutation of this iteration's labels, or fresh draws from the buffer.
+  auto shuffle_labels = [&] {
+    if (!aggregated) return std::shuffle(bc_order.begin(), bc_order.end(), m.rng);
+    std::uniform_int_distribution<int64_t> pick(0, src_rows - 1);
+    for (int64_t& k : bc_order) k = pick(m.rng);
+  };
   // Squared error of the policy mean against the teacher (unit space) on the mb-th share of the labels.
   auto bc_loss = [&](int mb) {
     const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
@@ -280,7 +314,7 @@ IterationStats Trainer::iterate() {
   int updates = 0;
   for (int epoch = 0; epoch < c.update_epochs; ++epoch) {
     std::shuffle(order.begin(), order.end(), m.rng);
-    if (bc_mb > 0) std::shuffle(bc_order.begin(), bc_order.end(), m.rng);
+    if (bc_mb > 0) shuffle_labels();
     double epoch_kl = 0;
     int epoch_updates = 0;
     for (int mb = 0; mb < c.num_minibatches; ++mb) {
@@ -321,7 +355,7 @@ IterationStats Trainer::iterate() {
   }
   // Labels are expensive (the teacher plans for each): extra cloning-only passes use them more.
   for (int epoch = 0; bc_mb > 0 && epoch < c.bc_extra_epochs; ++epoch) {
-    std::shuffle(bc_order.begin(), bc_order.end(), m.rng);
+    shuffle_labels();
     for (int mb = 0; mb < c.num_minibatches; ++mb) {
       m.optimizer->zero_grad();
       (bc_weight * bc_loss(mb)).backward();
@@ -430,6 +464,11 @@ void Trainer::save_checkpoint(const std::string& path) const {
   archive.write("global_step", torch::tensor(m.global_step));
   archive.write("wall_seconds", doubles_tensor({m.wall}));
   archive.write("level", torch::tensor(static_cast<int64_t>(m.env->level())));
+  if (m.cfg.teacher_buffer > 0) {  // the aggregated labels are state too: a resume must see the same ones
+    archive.write("agg_raw_obs", as_tensor(const_cast<float*>(m.agg_raw_obs.data()), {m.agg_rows, m.d}).clone());
+    archive.write("agg_u", as_tensor(const_cast<float*>(m.agg_u.data()), {m.agg_rows, Impl::A}).clone());
+    archive.write("agg_next", torch::tensor(m.agg_next));
+  }
   // Write then rename, so an interrupted save never leaves a half checkpoint behind.
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
@@ -480,6 +519,18 @@ void Trainer::load_checkpoint(const std::string& path) {
     m.wall = tensor_doubles(t).at(0);
     t = read(archive, "level");
     m.env->set_level(static_cast<int>(t.item<int64_t>()));
+    if (m.cfg.teacher_buffer > 0) {
+      const torch::Tensor o = read(archive, "agg_raw_obs").contiguous(), u = read(archive, "agg_u").contiguous();
+      m.agg_rows = o.size(0);
+      if (o.dim() != 2 || o.size(1) != m.d || u.size(0) != m.agg_rows || m.agg_rows > m.cfg.teacher_buffer)
+        throw std::runtime_error("checkpoint " + path + ": teacher buffer does not match the config");
+      m.agg_raw_obs.assign(o.data_ptr<float>(), o.data_ptr<float>() + o.numel());
+      m.agg_u.assign(u.data_ptr<float>(), u.data_ptr<float>() + u.numel());
+      m.agg_raw_obs.resize(static_cast<size_t>(m.cfg.teacher_buffer) * m.d);
+      m.agg_u.resize(static_cast<size_t>(m.cfg.teacher_buffer) * Impl::A);
+      t = read(archive, "agg_next");
+      m.agg_next = t.item<int64_t>();
+    }
   } catch (const c10::Error& e) {
     throw std::runtime_error("checkpoint " + path + " is unreadable: " + e.what_without_backtrace());
   }

@@ -1,6 +1,7 @@
 // Look-ahead planner for the obstacle task (see planner.h).
 #include "shared/env/planner.h"
 
+#include "shared/db/features.h"
 #include "shared/env/plane_env.h"
 
 #include <cmath>
@@ -59,29 +60,31 @@ void validate(const PlannerConfig& c) {
   if (!(c.subgoal_distance > 0.0f) || !std::isfinite(c.subgoal_distance)) fail("subgoal_distance must be > 0");
   if (!std::isfinite(c.collision_cost) || !std::isfinite(c.sight)) fail("collision_cost and sight must be finite");
   if (!(c.momentum >= 0.0f) || !(c.momentum < 1.0f)) fail("momentum must be in [0, 1) (below the success score)");
+  if (!(c.hint_tolerance >= 0.0f) || !std::isfinite(c.hint_tolerance)) fail("hint_tolerance must be >= 0");
 }
 
-void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* action12) {
+void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* action12, const float* hint12) {
   validate(c);
   const ObstacleEnv world = imagined(env, c);
   const Vec3 pos = env.matcher().root_position();
   const Vec3 to_goal = env.goal() - pos;
   const float bearing = std::atan2(to_goal.x(), to_goal.z());
-  float best = -std::numeric_limits<float>::infinity();
-  float candidate[ActionLayout::kSize];
+  struct Candidate {
+    float score;
+    float action[ActionLayout::kSize];
+  };
+  std::vector<Candidate> candidates;
   // Heading of the current motion (database root velocity of the frame playing), world frame.
   const Vec3 v = env.matcher().root_rotation() * env.matcher().database().root_velocities[env.matcher().frame()];
   const Vec2 motion(v.x(), v.z());
   const bool moving = c.momentum > 0.0f && motion.norm() > 0.2f;
   auto consider = [&](const Vec3& subgoal, float speed) {
-    float s = rollout_score(world, subgoal, speed, c, candidate);
+    Candidate k;
+    k.score = rollout_score(world, subgoal, speed, c, k.action);
     const Vec2 dir(subgoal.x() - pos.x(), subgoal.z() - pos.z());
-    if (moving && s > -c.collision_cost * 0.5f && dir.norm() > 1e-3f)
-      s += c.momentum * dir.normalized().dot(motion.normalized());
-    if (s > best) {
-      best = s;
-      for (int j = 0; j < ActionLayout::kSize; ++j) action12[j] = candidate[j];
-    }
+    if (moving && k.score > -c.collision_cost * 0.5f && dir.norm() > 1e-3f)
+      k.score += c.momentum * dir.normalized().dot(motion.normalized());
+    candidates.push_back(k);
   };
   for (float speed : c.speeds)
     for (float off : c.heading_offsets_deg) {
@@ -90,6 +93,22 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
       consider(subgoal, speed);
     }
   if (c.stop_candidate) consider(pos, 0.0f);
+  // The best score wins (the first on ties); with a hint, the closest of those near the best.
+  const Candidate* chosen = &candidates.front();
+  for (const Candidate& k : candidates)
+    if (k.score > chosen->score) chosen = &k;
+  if (hint12 && c.hint_tolerance > 0.0f) {
+    const float best = chosen->score;
+    float nearest = std::numeric_limits<float>::infinity();
+    for (const Candidate& k : candidates) {
+      if (k.score < best - c.hint_tolerance) continue;
+      float d = 0.0f;
+      for (int j = 0; j < feature::kTrajDir - feature::kTrajPos; ++j)  // the action's future positions come first
+        d += (k.action[j] - hint12[j]) * (k.action[j] - hint12[j]);
+      if (d < nearest) nearest = d, chosen = &k;
+    }
+  }
+  for (int j = 0; j < ActionLayout::kSize; ++j) action12[j] = chosen->action[j];
   // What the env would play anyway (it clamps to the database's range); a teacher's label is then
   // the executed action, not a request beyond what the database holds.
   float clamped[ActionLayout::kSize];

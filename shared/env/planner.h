@@ -27,6 +27,11 @@ struct PlannerConfig {
   // (metres of goal distance x cos of the angle). Keeps the choice of side round a disc steady from
   // step to step, which a policy cloning the planner can follow; 0 leaves the choice to the score alone.
   float momentum = 0.0f;
+  // > 0 and a hint given: every candidate scoring within this of the best is as good, and the one
+  // whose future positions lie closest to the hint's wins. A teacher that, where it is indifferent
+  // (left or right of a disc), agrees with its student gives labels the student can fit; a
+  // squared-error clone of both sides would average them into the disc.
+  float hint_tolerance = 0.0f;
   // What the planner may know, to measure which information matters:
   bool assume_static = false;  // true: the obstacles are simulated as if they stood still
   float sight = 0.0f;          // > 0: only obstacles whose edge is within this many metres are simulated
@@ -34,7 +39,9 @@ struct PlannerConfig {
 
 void validate(const PlannerConfig& c);  // throws std::invalid_argument with the reason
 
-// Action (12, normalized) chosen for `env` now. `env` is not changed.
-void planner_action(const ObstacleEnv& env, const PlannerConfig& config, float* action12);
+// Action (12, normalized) chosen for `env` now. `env` is not changed. `hint12` (optional, 12
+// normalized): the action someone else would take, see hint_tolerance.
+void planner_action(const ObstacleEnv& env, const PlannerConfig& config, float* action12,
+                    const float* hint12 = nullptr);
 
 }  // namespace mmrl

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -98,4 +99,26 @@ TEST_CASE("planner with momentum still walks round the disc", "[env][planner]") 
   c.momentum = 0.6f;
   const StepInfo info = run(planned, [&](ObstacleEnv& e, float* a) { planner_action(e, c, a); });
   CHECK(info.success);
+}
+
+TEST_CASE("planner with a hint takes the hinted side where both are as good", "[env][planner]") {
+  // The disc sits on the straight line to the goal: passing left or right score about the same.
+  const ObstacleEnv env = blocked_scene();
+  float left_hint[ActionLayout::kSize], right_hint[ActionLayout::kSize];
+  baseline_action(env.matcher(), Vec3(2.0f, 0.0f, 2.5f), {}, left_hint);  // +x is the character's left
+  baseline_action(env.matcher(), Vec3(-2.0f, 0.0f, 2.5f), {}, right_hint);
+  float plain[ActionLayout::kSize], left[ActionLayout::kSize], right[ActionLayout::kSize];
+  PlannerConfig c;
+  planner_action(env, c, plain);
+  float ignored[ActionLayout::kSize];
+  planner_action(env, c, ignored, left_hint);  // hint_tolerance 0: the hint changes nothing
+  CHECK(std::equal(plain, plain + ActionLayout::kSize, ignored));
+  c.hint_tolerance = 1.0f;
+  planner_action(env, c, left, left_hint);
+  planner_action(env, c, right, right_hint);
+  // Action dims 0..5 are the (x, z) future positions; x of the +60-frame point is dim 4.
+  INFO("x at +60 frames: left hint " << left[4] << ", right hint " << right[4]);
+  CHECK(left[4] > right[4]);
+  c.hint_tolerance = -1.0f;
+  CHECK_THROWS_AS(planner_action(env, c, left, left_hint), std::invalid_argument);
 }

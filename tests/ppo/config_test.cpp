@@ -37,6 +37,10 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   t = PpoConfig{};
   CHECK_THROWS_WITH(apply_override(t, "teacher_momentum=2"), Catch::Contains("teacher_momentum"));
   t = PpoConfig{};
+  CHECK_THROWS_WITH(apply_override(t, "teacher_buffer=-1"), Catch::Contains("teacher_buffer"));
+  t = PpoConfig{};
+  CHECK_THROWS_WITH(apply_override(t, "bc_batch=-3"), Catch::Contains("bc_batch"));
+  t = PpoConfig{};
   apply_override(t, "teacher=planner");
   apply_override(t, "bc_steps=500000");
   CHECK(config_from_json(to_json(t)).teacher == "planner");

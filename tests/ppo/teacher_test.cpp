@@ -37,7 +37,7 @@ double distance_to_teacher(ppo::Trainer& trainer, ppo::BatchEnv& batch, const pp
   batch.reset(99, obs.data());
   std::vector<int> envs(n);
   for (int i = 0; i < n; ++i) envs[i] = i;
-  teacher(batch, envs.data(), n, theirs.data());
+  teacher(batch, envs.data(), n, theirs.data(), nullptr);
   trainer.act_mean(obs.data(), n, mine.data());
   double d = 0;
   for (int k = 0; k < n * A; ++k) d += (mine[k] - theirs[k]) * (mine[k] - theirs[k]);
@@ -53,15 +53,15 @@ TEST_CASE("the planner teacher labels obstacle envs and refuses others", "[ppo][
   std::vector<float> obs(4 * obstacles->observation_size()), a1(4 * 12), a2(4 * 12);
   obstacles->reset(1, obs.data());
   const int envs[4] = {0, 1, 2, 3};
-  ppo::make_teacher("planner", 1)(*obstacles, envs, 4, a1.data());
-  ppo::make_teacher("planner", 2)(*obstacles, envs, 4, a2.data());
+  ppo::make_teacher("planner", 1)(*obstacles, envs, 4, a1.data(), nullptr);
+  ppo::make_teacher("planner", 2)(*obstacles, envs, 4, a2.data(), nullptr);
   CHECK(a1 == a2);  // threads split the work, not the answers
   for (float v : a1) CHECK(std::isfinite(v));
 
   auto plane = ppo::make_task_batch("plane", db, index, 2);
   std::vector<float> pobs(2 * plane->observation_size());
   plane->reset(1, pobs.data());
-  CHECK_THROWS_WITH(ppo::make_teacher("planner", 1)(*plane, envs, 2, a1.data()), Catch::Contains("obstacle envs"));
+  CHECK_THROWS_WITH(ppo::make_teacher("planner", 1)(*plane, envs, 2, a1.data(), nullptr), Catch::Contains("obstacle envs"));
   CHECK_THROWS_WITH(ppo::make_teacher("oracle", 1), Catch::Contains("unknown teacher"));
 }
 
@@ -113,6 +113,11 @@ TEST_CASE("a run with the teacher resumes exactly", "[ppo][teacher][checkpoint]"
   c.bc_extra_epochs = 2;
   c.teacher_momentum = 0.5f;
   c.total_steps = 8 * 16 * 4;
+  SECTION("labels of this iteration only") {}
+  SECTION("labels aggregated in a ring that wraps before the checkpoint") {
+    c.teacher_buffer = 100;  // 64 labels per iteration: full and wrapped after 2
+    c.bc_batch = 24;
+  }
   const std::string path = "ppo_teacher_resume_test_checkpoint.pt";
   auto batch = [&] { return ppo::make_task_batch("obstacles", db, index, c.num_envs, {true, true}); };
 
