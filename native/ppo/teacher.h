@@ -2,7 +2,8 @@
 // A teacher labels states with the action it would take; the trainer adds a behaviour-cloning
 // term that pulls the policy's mean towards those labels and fades out over `bc_steps`, after
 // which training is plain PPO. The states are the ones the policy itself visits (as in DAgger),
-// and the labels are fresh every iteration, so nothing but the weights carries over (resume stays exact).
+// and the labels are fresh every iteration, or (teacher_buffer) aggregated in a ring the checkpoint
+// holds, so resume stays exact.
 #include <functional>
 #include <string>
 
