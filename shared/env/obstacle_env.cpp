@@ -53,6 +53,10 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
   if (!c.sensor.lookahead.empty())
     sensor_text += "; then one occupancy plane per sensor_lookahead_j (seconds): the same grid, in the root frame "
                    "now, over the obstacles moved on by their velocity for that time (bouncing off the walls)";
+  if (c.sensor.nearest > 0)
+    sensor_text += "; then the sensor_nearest discs closest to the character by edge distance, nearest first, "
+                   "5 values each: centre x (left), z (forward) in the root frame (m), velocity x, z in the root "
+                   "frame (m/s), radius (m); missing discs all zeros";
   l.slices.push_back({"sensor", feature::kCharacterDims + 2, c.sensor.size(), sensor_text});
   l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
   l.params.push_back({"step_seconds", c.step_seconds});
@@ -64,6 +68,7 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
   l.params.push_back({"sensor_subsamples", c.sensor.subsamples});
   for (size_t j = 0; j < c.sensor.lookahead.size(); ++j)
     l.params.push_back({"sensor_lookahead_" + std::to_string(j), c.sensor.lookahead[j]});
+  if (c.sensor.nearest > 0) l.params.push_back({"sensor_nearest", c.sensor.nearest});
   if (c.sensor.velocity) {
     l.params.push_back({"sensor_velocity", 1});
     l.params.push_back({"sensor_velocity_scale", c.sensor.velocity_scale});
@@ -195,6 +200,8 @@ void ObstacleEnv::sense(float* out) const {
   float* plane = out + n * config_.sensor.now_planes();
   for (size_t j = 0; j < future_hash_.size(); ++j, plane += n)
     sense_occupancy(config_.sensor, future_hash_[j], root, forward, left, plane, scratch_);
+  if (config_.sensor.nearest > 0)
+    sense_nearest(config_.sensor, obstacles_, root, forward, left, out + config_.sensor.grid_size(), scratch_);
 }
 
 void ObstacleEnv::observe(float* obs) const {

@@ -1,6 +1,7 @@
 // Occupancy grid: gather the obstacles near the sensor once, then cover cell by cell.
 #include "shared/env/sensor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,29 @@ void validate(const SensorConfig& c) {
   if (c.lookahead.size() > 8) fail("at most 8 lookahead planes");
   for (float t : c.lookahead)
     if (!(t > 0.0f) || !(t <= 5.0f)) fail("lookahead times must be in (0, 5] s");
+  if (c.nearest < 0 || c.nearest > 64) fail("nearest must be in 0..64");
+}
+
+void sense_nearest(const SensorConfig& c, const std::vector<Obstacle>& obstacles, const Vec2& root,
+                   const Vec2& forward, const Vec2& left, float* out, std::vector<int>& scratch) {
+  const int k = std::min<int>(c.nearest, static_cast<int>(obstacles.size()));
+  scratch.resize(obstacles.size());
+  for (size_t i = 0; i < obstacles.size(); ++i) scratch[i] = static_cast<int>(i);
+  auto edge = [&](int i) { return (obstacles[i].position - root).norm() - obstacles[i].radius; };
+  std::partial_sort(scratch.begin(), scratch.begin() + k, scratch.end(), [&](int a, int b) {
+    const float ea = edge(a), eb = edge(b);
+    return ea < eb || (ea == eb && a < b);  // index breaks ties: the same scene gives the same list
+  });
+  std::fill(out, out + c.nearest * SensorConfig::kNearestValues, 0.0f);
+  for (int j = 0; j < k; ++j, out += SensorConfig::kNearestValues) {
+    const Obstacle& o = obstacles[scratch[j]];
+    const Vec2 d = o.position - root;
+    out[0] = d.dot(left);
+    out[1] = d.dot(forward);
+    out[2] = o.velocity.dot(left);
+    out[3] = o.velocity.dot(forward);
+    out[4] = o.radius;
+  }
 }
 
 Vec2 sensor_cell_center(const SensorConfig& c, int row, int col) {

@@ -31,9 +31,16 @@ struct SensorConfig {
   // s: predicted occupancy planes. The look-ahead planner needs ~2 s of foresight (and fails when it
   // assumes the obstacles stand still), so the policy is shown where the discs will be.
   std::vector<float> lookahead = {0.5f, 1.0f, 1.5f};
+  // > 0: after the planes, the `nearest` discs closest to the character (by edge distance), nearest
+  // first, kNearestValues each: centre x (left), z (forward) in the root frame (m), velocity x, z in
+  // the root frame (m/s), radius (m); missing discs are all zeros. The grid's 0.5 m cells blur what the
+  // look-ahead planner decides on (exact edges and speeds), this gives them exactly.
+  int nearest = 0;
+  static constexpr int kNearestValues = 5;
   int now_planes() const { return velocity ? 3 : 1; }
   int planes() const { return now_planes() + static_cast<int>(lookahead.size()); }
-  int size() const { return cells * cells * planes(); }
+  int grid_size() const { return cells * cells * planes(); }
+  int size() const { return grid_size() + nearest * kNearestValues; }
 };
 
 void validate(const SensorConfig& c);  // throws std::invalid_argument with the reason
@@ -49,5 +56,8 @@ void sense_obstacles(const SensorConfig& c, const ObstacleHash& hash, const Vec2
 // The occupancy plane alone (cells * cells values), whatever c.velocity says: the predicted planes.
 void sense_occupancy(const SensorConfig& c, const ObstacleHash& hash, const Vec2& root, const Vec2& forward,
                      const Vec2& left, float* out, std::vector<int>& scratch);
+// The nearest-discs list (c.nearest * kNearestValues values, see SensorConfig::nearest).
+void sense_nearest(const SensorConfig& c, const std::vector<Obstacle>& obstacles, const Vec2& root,
+                   const Vec2& forward, const Vec2& left, float* out, std::vector<int>& scratch);
 
 }  // namespace mmrl
