@@ -55,6 +55,7 @@ struct PpoConfig {
   int bc_extra_epochs = 0;  // cloning-only passes over the labels after each PPO update
   float teacher_momentum = 0.0f;  // planner: bonus for keeping the current heading (PlannerConfig::momentum)
   float teacher_agree = 0.0f;  // planner: PlannerConfig::hint_tolerance, the student's action as the hint
+  bool teacher_agree_heading = false;  // planner: PlannerConfig::hint_heading
   // DAgger's aggregation: > 0 keeps the last teacher_buffer labels across iterations (a ring) and the
   // cloning term samples bc_batch of them per minibatch; 0 uses this iteration's labels only.
   int teacher_buffer = 0;

@@ -28,11 +28,12 @@ Teacher planner_teacher(PlannerConfig config, int threads) {
   };
 }
 
-Teacher make_teacher(const std::string& name, int threads, float momentum, float agree) {
+Teacher make_teacher(const std::string& name, int threads, float momentum, float agree, bool agree_heading) {
   if (name == "planner") {
     PlannerConfig c;
     c.momentum = momentum;
     c.hint_tolerance = agree;
+    c.hint_heading = agree_heading;
     c.heading_offsets_deg = {0, 30, -30, 60, -60, 90, -90, 135, -135, 180};
     c.speeds = {1.6f};
     return planner_teacher(c, threads);

@@ -21,7 +21,8 @@ Teacher planner_teacher(PlannerConfig config, int threads);
 
 // "planner": the look-ahead planner (shared/env/planner.h) in its cheaper teacher setting
 // (10 headings, one speed, 10 steps, PlannerConfig::momentum = `momentum`, hint_tolerance =
-// `agree`), spread over `threads` threads. Throws on unknown names.
-Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f, float agree = 0.0f);
+// `agree`, hint_heading = `agree_heading`), spread over `threads` threads. Throws on unknown names.
+Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f, float agree = 0.0f,
+                     bool agree_heading = false);
 
 }  // namespace mmrl::ppo

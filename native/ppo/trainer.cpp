@@ -158,7 +158,8 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.env->action_affine(m.action_offset.data(), m.action_scale.data());
   m.env_actions.resize(static_cast<size_t>(m.n) * Impl::A);
   if (!config.teacher.empty())
-    m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum, config.teacher_agree);
+    m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum, config.teacher_agree,
+                             config.teacher_agree_heading);
 }
 
 Trainer::~Trainer() = default;

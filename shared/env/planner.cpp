@@ -2,8 +2,10 @@
 #include "shared/env/planner.h"
 
 #include "shared/db/features.h"
+#include "shared/env/action_codec.h"
 #include "shared/env/plane_env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -29,13 +31,18 @@ ObstacleEnv imagined(const ObstacleEnv& env, const PlannerConfig& c) {
   return sim;
 }
 
-// Plays the baseline towards `subgoal` (world) for up to `horizon` steps in `sim`.
-float rollout_score(ObstacleEnv sim, const Vec3& subgoal, float speed, const PlannerConfig& c, float* first_action) {
+// Plays the baseline towards `subgoal` (world) for up to `horizon` steps in `sim`; `first`, if
+// given, is played instead of the baseline's first action.
+float rollout_score(ObstacleEnv sim, const Vec3& subgoal, float speed, const PlannerConfig& c, float* first_action,
+                    const float* first = nullptr) {
   BaselineConfig b;
   b.max_speed = speed;
   float action[ActionLayout::kSize];
   for (int k = 0; k < c.horizon; ++k) {
-    baseline_action(sim.matcher(), subgoal, b, action);
+    if (k == 0 && first)
+      std::copy(first, first + ActionLayout::kSize, action);
+    else
+      baseline_action(sim.matcher(), subgoal, b, action);
     if (k == 0)
       for (int j = 0; j < ActionLayout::kSize; ++j) first_action[j] = action[j];
     const StepInfo info = sim.step(action);
@@ -78,9 +85,9 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   const Vec3 v = env.matcher().root_rotation() * env.matcher().database().root_velocities[env.matcher().frame()];
   const Vec2 motion(v.x(), v.z());
   const bool moving = c.momentum > 0.0f && motion.norm() > 0.2f;
-  auto consider = [&](const Vec3& subgoal, float speed) {
+  auto consider = [&](const Vec3& subgoal, float speed, const float* first = nullptr) {
     Candidate k;
-    k.score = rollout_score(world, subgoal, speed, c, k.action);
+    k.score = rollout_score(world, subgoal, speed, c, k.action, first);
     const Vec2 dir(subgoal.x() - pos.x(), subgoal.z() - pos.z());
     if (moving && k.score > -c.collision_cost * 0.5f && dir.norm() > 1e-3f)
       k.score += c.momentum * dir.normalized().dot(motion.normalized());
@@ -93,6 +100,20 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
       consider(subgoal, speed);
     }
   if (c.stop_candidate) consider(pos, 0.0f);
+  // With a hint, the hint itself is a candidate too: played first, then the baseline on along its
+  // path's end direction. Where it is good enough its label is the hint, so the student keeps what it
+  // does there instead of being pulled to the nearest of the fixed offsets.
+  float hint_world[ActionLayout::kSize], hint_clean[ActionLayout::kSize];
+  const bool hint_candidate =
+      hint12 && c.hint_tolerance > 0.0f && c.hint_heading && sanitize_action(env.matcher().database(), hint12, hint_clean);
+  if (hint_candidate) {
+    action_to_world(env.matcher(), hint_clean, hint_world);
+    // Where the hinted path is heading at its end (+40 -> +60 frames): a spring path bends late, so
+    // the bearing of its last point alone would lag the heading it turns to.
+    const Vec3 ahead(hint_world[4] - hint_world[2], 0.0f, hint_world[5] - hint_world[3]);
+    const Vec3 on = ahead.norm() > 0.05f ? pos + ahead.normalized() * c.subgoal_distance : pos;  // else: stands
+    for (float speed : c.speeds) consider(on, speed, hint_clean);
+  }
   // The best score wins (the first on ties); with a hint, the closest of those near the best.
   const Candidate* chosen = &candidates.front();
   for (const Candidate& k : candidates)
@@ -100,11 +121,16 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   if (hint12 && c.hint_tolerance > 0.0f) {
     const float best = chosen->score;
     float nearest = std::numeric_limits<float>::infinity();
+    // With the hint as a candidate, distances are between what the env would play (both clamped), so
+    // the hint itself is at 0.
+    const float* ref = hint_candidate ? hint_clean : hint12;
     for (const Candidate& k : candidates) {
       if (k.score < best - c.hint_tolerance) continue;
+      float played[ActionLayout::kSize];
+      const float* a = hint_candidate && sanitize_action(env.matcher().database(), k.action, played) ? played : k.action;
       float d = 0.0f;
       for (int j = 0; j < feature::kTrajDir - feature::kTrajPos; ++j)  // the action's future positions come first
-        d += (k.action[j] - hint12[j]) * (k.action[j] - hint12[j]);
+        d += (a[j] - ref[j]) * (a[j] - ref[j]);
       if (d < nearest) nearest = d, chosen = &k;
     }
   }

@@ -32,6 +32,10 @@ struct PlannerConfig {
   // (left or right of a disc), agrees with its student gives labels the student can fit; a
   // squared-error clone of both sides would average them into the disc.
   float hint_tolerance = 0.0f;
+  // With a hint (and hint_tolerance > 0): the hint itself is a candidate too (played first, then the
+  // baseline on along its path's end direction), so a good enough student action is kept as it is
+  // rather than snapped to a fixed offset.
+  bool hint_heading = false;
   // What the planner may know, to measure which information matters:
   bool assume_static = false;  // true: the obstacles are simulated as if they stood still
   float sight = 0.0f;          // > 0: only obstacles whose edge is within this many metres are simulated

@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "env_fixture.h"
+#include "shared/env/action_codec.h"
 #include "shared/env/planner.h"
 
 using namespace mmrl;
@@ -121,4 +123,27 @@ TEST_CASE("planner with a hint takes the hinted side where both are as good", "[
   CHECK(left[4] > right[4]);
   c.hint_tolerance = -1.0f;
   CHECK_THROWS_AS(planner_action(env, c, left, left_hint), std::invalid_argument);
+}
+
+TEST_CASE("planner with hint_heading keeps a good enough hinted heading", "[env][planner]") {
+  const ObstacleEnv env = blocked_scene();  // the disc is straight ahead; 50 deg left is clear
+  const float h = 50.0f * 3.14159265f / 180.0f;
+  float hint[ActionLayout::kSize];
+  baseline_action(env.matcher(), Vec3(3.0f * std::sin(h), 0.0f, 3.0f * std::cos(h)), {}, hint);
+  auto heading_deg = [&](const float* action) {  // of the +60-frame point, root frame (+x left)
+    float raw[ActionLayout::kSize];
+    decode_action(env.matcher().database(), action, raw);
+    return std::atan2(raw[4], raw[5]) * 180.0f / 3.14159265f;
+  };
+  PlannerConfig c;
+  c.hint_tolerance = 5.0f;  // everything that does not collide is as good
+  float snapped[ActionLayout::kSize], kept[ActionLayout::kSize];
+  planner_action(env, c, snapped, hint);
+  c.hint_heading = true;
+  planner_action(env, c, kept, hint);
+  float played[ActionLayout::kSize];  // the hint as the env would play it (clamped to the database)
+  REQUIRE(sanitize_action(env.matcher().database(), hint, played));
+  INFO("hint " << heading_deg(played) << " deg, snapped " << heading_deg(snapped) << ", kept " << heading_deg(kept));
+  CHECK(std::equal(kept, kept + ActionLayout::kSize, played));  // the label is the hint itself
+  CHECK(std::abs(heading_deg(snapped) - heading_deg(played)) > 1.0f);
 }
