@@ -41,6 +41,8 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   t = PpoConfig{};
   CHECK_THROWS_WITH(apply_override(t, "bc_batch=-3"), Catch::Contains("bc_batch"));
   t = PpoConfig{};
+  CHECK_THROWS_WITH(apply_override(t, "teacher_agree=-0.5"), Catch::Contains("teacher_agree"));
+  t = PpoConfig{};
   apply_override(t, "teacher=planner");
   apply_override(t, "bc_steps=500000");
   CHECK(config_from_json(to_json(t)).teacher == "planner");
