@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <utility>
 
 #include "native/ppo/ppo_config.h"
 #include "test_paths.h"
@@ -30,19 +31,16 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   CHECK_THROWS_WITH(config_from_json("{\"gamma\": \"high\"}"), Catch::Contains("gamma"));
   CHECK_THROWS_WITH(config_from_json("{\"gama\": 0.9}"), Catch::Contains("unknown key 'gama'"));
   CHECK_THROWS_WITH(config_from_json("{not json"), Catch::Contains("not valid JSON"));
+  // Each bad teacher setting on a fresh config, refused with a message naming the key.
+  const std::pair<const char*, const char*> bad[] = {
+      {"teacher=oracle", "teacher must be"},       {"bc_coef=-1", "bc_coef"},
+      {"teacher_momentum=2", "teacher_momentum"},  {"teacher_buffer=-1", "teacher_buffer"},
+      {"bc_batch=-3", "bc_batch"},                 {"teacher_agree=-0.5", "teacher_agree"}};
+  for (const auto& b : bad) {
+    PpoConfig fresh;
+    CHECK_THROWS_WITH(apply_override(fresh, b.first), Catch::Contains(b.second));
+  }
   PpoConfig t;
-  CHECK_THROWS_WITH(apply_override(t, "teacher=oracle"), Catch::Contains("teacher must be"));
-  t = PpoConfig{};
-  CHECK_THROWS_WITH(apply_override(t, "bc_coef=-1"), Catch::Contains("bc_coef"));
-  t = PpoConfig{};
-  CHECK_THROWS_WITH(apply_override(t, "teacher_momentum=2"), Catch::Contains("teacher_momentum"));
-  t = PpoConfig{};
-  CHECK_THROWS_WITH(apply_override(t, "teacher_buffer=-1"), Catch::Contains("teacher_buffer"));
-  t = PpoConfig{};
-  CHECK_THROWS_WITH(apply_override(t, "bc_batch=-3"), Catch::Contains("bc_batch"));
-  t = PpoConfig{};
-  CHECK_THROWS_WITH(apply_override(t, "teacher_agree=-0.5"), Catch::Contains("teacher_agree"));
-  t = PpoConfig{};
   apply_override(t, "teacher=planner");
   apply_override(t, "bc_steps=500000");
   CHECK(config_from_json(to_json(t)).teacher == "planner");
