@@ -27,7 +27,8 @@ void for_each_field(Config& c, F&& f) {
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("bc_extra_epochs", c.bc_extra_epochs); f("teacher_momentum", c.teacher_momentum);
-  f("teacher_agree", c.teacher_agree); f("teacher_agree_heading", c.teacher_agree_heading); f("teacher_buffer", c.teacher_buffer); f("bc_batch", c.bc_batch);
+  f("teacher_agree", c.teacher_agree); f("teacher_agree_heading", c.teacher_agree_heading);
+  f("teacher_buffer", c.teacher_buffer); f("bc_batch", c.bc_batch);
 }
 
 template <class T>

@@ -77,14 +77,13 @@ struct Trainer::Impl {
   // Teacher labels of this iteration: raw observations and the teacher's actions in unit space.
   Teacher teacher;
   std::vector<float> bc_raw_obs, bc_u;
-  // Aggregated labels (teacher_buffer > 0): a ring of raw observations and unit actions.
+  // Aggregated labels (teacher_buffer > 0): a ring of raw observations and unit actions, sized once
+  // in the constructor; agg_rows of them are filled, agg_next is written next.
   std::vector<float> agg_raw_obs, agg_u;
   int64_t agg_rows = 0, agg_next = 0;
 
   void aggregate(int rows) {
     const int64_t cap = cfg.teacher_buffer;
-    agg_raw_obs.resize(static_cast<size_t>(cap) * d);
-    agg_u.resize(static_cast<size_t>(cap) * A);
     for (int r = 0; r < rows; ++r) {
       std::copy_n(&bc_raw_obs[static_cast<size_t>(r) * d], d, &agg_raw_obs[static_cast<size_t>(agg_next) * d]);
       std::copy_n(&bc_u[static_cast<size_t>(r) * A], A, &agg_u[static_cast<size_t>(agg_next) * A]);
@@ -157,6 +156,8 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.action_scale.resize(Impl::A);
   m.env->action_affine(m.action_offset.data(), m.action_scale.data());
   m.env_actions.resize(static_cast<size_t>(m.n) * Impl::A);
+  m.agg_raw_obs.resize(static_cast<size_t>(config.teacher_buffer) * m.d);
+  m.agg_u.resize(static_cast<size_t>(config.teacher_buffer) * Impl::A);
   if (!config.teacher.empty())
     m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum, config.teacher_agree,
                              config.teacher_agree_heading);
@@ -525,10 +526,8 @@ void Trainer::load_checkpoint(const std::string& path) {
       m.agg_rows = o.size(0);
       if (o.dim() != 2 || o.size(1) != m.d || u.size(0) != m.agg_rows || m.agg_rows > m.cfg.teacher_buffer)
         throw std::runtime_error("checkpoint " + path + ": teacher buffer does not match the config");
-      m.agg_raw_obs.assign(o.data_ptr<float>(), o.data_ptr<float>() + o.numel());
-      m.agg_u.assign(u.data_ptr<float>(), u.data_ptr<float>() + u.numel());
-      m.agg_raw_obs.resize(static_cast<size_t>(m.cfg.teacher_buffer) * m.d);
-      m.agg_u.resize(static_cast<size_t>(m.cfg.teacher_buffer) * Impl::A);
+      std::copy_n(o.data_ptr<float>(), o.numel(), m.agg_raw_obs.data());
+      std::copy_n(u.data_ptr<float>(), u.numel(), m.agg_u.data());
       t = read(archive, "agg_next");
       m.agg_next = t.item<int64_t>();
     }

@@ -43,8 +43,7 @@ float rollout_score(ObstacleEnv sim, const Vec3& subgoal, float speed, const Pla
       std::copy(first, first + ActionLayout::kSize, action);
     else
       baseline_action(sim.matcher(), subgoal, b, action);
-    if (k == 0)
-      for (int j = 0; j < ActionLayout::kSize; ++j) first_action[j] = action[j];
+    if (k == 0) std::copy(action, action + ActionLayout::kSize, first_action);
     const StepInfo info = sim.step(action);
     if (info.collision) return -c.collision_cost + static_cast<float>(k);
     if (info.success) return 1.0f + static_cast<float>(c.horizon - k);
@@ -103,9 +102,10 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   // With a hint, the hint itself is a candidate too: played first, then the baseline on along its
   // path's end direction. Where it is good enough its label is the hint, so the student keeps what it
   // does there instead of being pulled to the nearest of the fixed offsets.
+  const bool use_hint = hint12 && c.hint_tolerance > 0.0f;
   float hint_world[ActionLayout::kSize], hint_clean[ActionLayout::kSize];
   const bool hint_candidate =
-      hint12 && c.hint_tolerance > 0.0f && c.hint_heading && sanitize_action(env.matcher().database(), hint12, hint_clean);
+      use_hint && c.hint_heading && sanitize_action(env.matcher().database(), hint12, hint_clean);
   if (hint_candidate) {
     action_to_world(env.matcher(), hint_clean, hint_world);
     // Where the hinted path is heading at its end (+40 -> +60 frames): a spring path bends late, so
@@ -118,7 +118,7 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   const Candidate* chosen = &candidates.front();
   for (const Candidate& k : candidates)
     if (k.score > chosen->score) chosen = &k;
-  if (hint12 && c.hint_tolerance > 0.0f) {
+  if (use_hint) {
     const float best = chosen->score;
     float nearest = std::numeric_limits<float>::infinity();
     // With the hint as a candidate, distances are between what the env would play (both clamped), so

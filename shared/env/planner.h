@@ -29,12 +29,12 @@ struct PlannerConfig {
   float momentum = 0.0f;
   // > 0 and a hint given: every candidate scoring within this of the best is as good, and the one
   // whose future positions lie closest to the hint's wins. A teacher that, where it is indifferent
-  // (left or right of a disc), agrees with its student gives labels the student can fit; a
-  // squared-error clone of both sides would average them into the disc.
+  // (left or right of a disc), agrees with its student gives it consistent labels instead of two
+  // sides to average. As a teacher: no gain measured (docs/OBSTACLES.md, third session).
   float hint_tolerance = 0.0f;
   // With a hint (and hint_tolerance > 0): the hint itself is a candidate too (played first, then the
   // baseline on along its path's end direction), so a good enough student action is kept as it is
-  // rather than snapped to a fixed offset.
+  // rather than snapped to a fixed offset. As a teacher: worse (0.710 against 0.775, docs/OBSTACLES.md).
   bool hint_heading = false;
   // What the planner may know, to measure which information matters:
   bool assume_static = false;  // true: the obstacles are simulated as if they stood still

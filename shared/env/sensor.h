@@ -34,7 +34,8 @@ struct SensorConfig {
   // > 0: after the planes, the `nearest` discs closest to the character (by edge distance), nearest
   // first, kNearestValues each: centre x (left), z (forward) in the root frame (m), velocity x, z in
   // the root frame (m/s), radius (m); missing discs are all zeros. The grid's 0.5 m cells blur what the
-  // look-ahead planner decides on (exact edges and speeds), this gives them exactly.
+  // look-ahead planner decides on (exact edges and speeds); giving them exactly did not lower the
+  // student's cloning loss (docs/OBSTACLES.md), so it is off.
   int nearest = 0;
   static constexpr int kNearestValues = 5;
   int now_planes() const { return velocity ? 3 : 1; }
