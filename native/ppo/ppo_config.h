@@ -19,6 +19,9 @@ struct PpoConfig {
   int hidden = 128;
   std::string activation = "tanh";  // "tanh" or "relu"
   float init_log_std = -0.5f;
+  // > 1: the actor is a mixture of this many Gaussians (agent.h); its deterministic action is the
+  // most probable component's mean. Needs ent_coef 0 (a mixture's entropy has no closed form).
+  int mixture = 1;
   float obs_clip = 10.0f;        // normalized observations are clipped to +-obs_clip (0: off)
 
   // PPO (CleanRL ppo_continuous_action names).

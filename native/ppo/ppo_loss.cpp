@@ -40,4 +40,15 @@ torch::Tensor gaussian_entropy(const torch::Tensor& log_std) {
   return (log_std + half_log_2pi_e).sum();
 }
 
+torch::Tensor mixture_log_prob(const torch::Tensor& actions, const torch::Tensor& means, const torch::Tensor& logits,
+                               const torch::Tensor& log_std) {
+  const torch::Tensor per_component = gaussian_log_prob(actions.unsqueeze(1), means, log_std);  // [N, K]
+  return torch::logsumexp(torch::log_softmax(logits, 1) + per_component, 1);
+}
+
+torch::Tensor mixture_cloning_loss(const torch::Tensor& labels, const torch::Tensor& means, const torch::Tensor& logits) {
+  const torch::Tensor sq = (labels.unsqueeze(1) - means).pow(2).sum(-1);  // [N, K]
+  return (-torch::logsumexp(torch::log_softmax(logits, 1) - sq, 1)).mean();
+}
+
 }  // namespace mmrl::ppo

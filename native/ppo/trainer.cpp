@@ -108,11 +108,25 @@ struct Trainer::Impl {
     return static_cast<int>((cfg.total_steps + b - 1) / b);
   }
 
-  void forward(const float* obs_norm, int rows, float* mean_out, float* value_out) const {
+  // Deterministic action (mean_out, rows x A) and values; with a mixture, also every component's
+  // mean (rows x K x A) and gate logit (rows x K) when asked.
+  void forward(const float* obs_norm, int rows, float* mean_out, float* value_out, float* means_out = nullptr,
+               float* logits_out = nullptr) const {
     torch::InferenceMode guard;
     const torch::Tensor x = as_tensor(const_cast<float*>(obs_norm), {rows, d});
-    const torch::Tensor m = agent->mean(x).contiguous();
-    std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
+    if (cfg.mixture == 1) {
+      const torch::Tensor m = agent->mean(x).contiguous();
+      std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
+    } else {
+      const MixtureHeads h = agent->heads(x);
+      const torch::Tensor m = most_probable_mean(h).contiguous();
+      std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
+      if (means_out) {
+        const torch::Tensor all = h.means.contiguous(), lg = h.logits.contiguous();
+        std::copy(all.data_ptr<float>(), all.data_ptr<float>() + all.numel(), means_out);
+        std::copy(lg.data_ptr<float>(), lg.data_ptr<float>() + lg.numel(), logits_out);
+      }
+    }
     if (value_out) {
       const torch::Tensor v = agent->value(x).contiguous();
       std::copy(v.data_ptr<float>(), v.data_ptr<float>() + rows, value_out);
@@ -134,7 +148,7 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.T = config.rollout_steps;
   torch::set_num_threads(config.threads);
   torch::manual_seed(config.seed);
-  m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std);
+  m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std, config.mixture);
   m.optimizer = std::make_unique<torch::optim::Adam>(
       m.agent->parameters(), torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
   m.norm = RunningNorm(m.d);
@@ -191,6 +205,10 @@ IterationStats Trainer::iterate() {
   const float half_log_2pi = 0.5f * std::log(2.0f * static_cast<float>(M_PI));
   std::normal_distribution<float> normal(0.0f, 1.0f);
   std::vector<float> mean(static_cast<size_t>(n) * A);
+  const int K = c.mixture;
+  std::vector<float> comp_means(K > 1 ? static_cast<size_t>(n) * K * A : 0), comp_logits(K > 1 ? static_cast<size_t>(n) * K : 0);
+  std::vector<double> comp_logp(K);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::vector<double> ep_return(n, 0.0);
   std::vector<int> ep_length(n, 0);
   double sum_return = 0, sum_length = 0;
@@ -211,7 +229,8 @@ IterationStats Trainer::iterate() {
     float* obs_t = &m.obs[static_cast<size_t>(t) * n * d];
     m.norm.update(m.raw_obs.data(), n);
     m.norm.normalize(m.raw_obs.data(), obs_t, n);
-    m.forward(obs_t, n, mean.data(), &m.values[static_cast<size_t>(t) * n]);
+    m.forward(obs_t, n, mean.data(), &m.values[static_cast<size_t>(t) * n], K > 1 ? comp_means.data() : nullptr,
+              K > 1 ? comp_logits.data() : nullptr);
     // The teacher labels the state the policy acts in, told (for PlannerConfig::hint_tolerance) what
     // the policy's mean would do there.
     if (labels_per_step > 0) {
@@ -232,7 +251,7 @@ IterationStats Trainer::iterate() {
     }
 
     float* act_t = &m.actions[static_cast<size_t>(t) * n * A];
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && K == 1; ++i) {
       float logp = 0.0f;
       for (int j = 0; j < A; ++j) {
         const float eps = normal(m.rng);
@@ -240,6 +259,32 @@ IterationStats Trainer::iterate() {
         logp += -0.5f * eps * eps - log_std[j] - half_log_2pi;
       }
       m.logprobs[static_cast<size_t>(t) * n + i] = logp;
+    }
+    // Mixture: a component drawn by the gate's weights, then its Gaussian; the log-probability is
+    // the mixture's (every component's density at the drawn action), as mixture_log_prob computes it.
+    for (int i = 0; i < n && K > 1; ++i) {
+      const float* lg = &comp_logits[static_cast<size_t>(i) * K];
+      const float* mu = &comp_means[static_cast<size_t>(i) * K * A];
+      const double top = *std::max_element(lg, lg + K);
+      double z = 0;
+      for (int k = 0; k < K; ++k) z += std::exp(lg[k] - top);
+      double pick = uniform(m.rng) * z;
+      int chosen = K - 1;
+      for (int k = 0; k < K; ++k)
+        if ((pick -= std::exp(lg[k] - top)) < 0) { chosen = k; break; }
+      for (int j = 0; j < A; ++j) act_t[i * A + j] = mu[chosen * A + j] + std_dev[j] * normal(m.rng);
+      for (int k = 0; k < K; ++k) {
+        double lp = lg[k] - top - std::log(z);
+        for (int j = 0; j < A; ++j) {
+          const double e = (act_t[i * A + j] - mu[k * A + j]) / std_dev[j];
+          lp += -0.5 * e * e - log_std[j] - half_log_2pi;
+        }
+        comp_logp[k] = lp;
+      }
+      const double best = *std::max_element(comp_logp.begin(), comp_logp.end());
+      double s = 0;
+      for (double lp : comp_logp) s += std::exp(lp - best);
+      m.logprobs[static_cast<size_t>(t) * n + i] = static_cast<float>(best + std::log(s));
     }
 
     m.to_env_actions(act_t, n, m.env_actions.data());
@@ -309,7 +354,10 @@ IterationStats Trainer::iterate() {
   // Squared error of the policy mean against the teacher (unit space) on the mb-th share of the labels.
   auto bc_loss = [&](int mb) {
     const torch::Tensor bidx = torch::from_blob(bc_order.data() + mb * bc_mb, {bc_mb}, torch::kInt64);
-    return (m.agent->mean(b_bc_obs.index_select(0, bidx)) - b_bc_u.index_select(0, bidx)).pow(2).sum(1).mean();
+    const torch::Tensor obs = b_bc_obs.index_select(0, bidx), labels = b_bc_u.index_select(0, bidx);
+    if (c.mixture == 1) return (m.agent->mean(obs) - labels).pow(2).sum(1).mean();
+    const MixtureHeads h = m.agent->heads(obs);
+    return mixture_cloning_loss(labels, h.means, h.logits);
   };
   double sum_bc = 0;
   double sum_pl = 0, sum_vl = 0, sum_kl = 0, sum_cf = 0, sum_ent = 0;
@@ -322,9 +370,15 @@ IterationStats Trainer::iterate() {
     for (int mb = 0; mb < c.num_minibatches; ++mb) {
       const torch::Tensor idx = torch::from_blob(order.data() + mb * mb_size, {mb_size}, torch::kInt64);
       const torch::Tensor mb_obs = b_obs.index_select(0, idx);
-      const torch::Tensor new_mean = m.agent->mean(mb_obs);
-      const torch::Tensor new_logprob = gaussian_log_prob(b_actions.index_select(0, idx), new_mean, m.agent->log_std);
-      const torch::Tensor entropy = gaussian_entropy(m.agent->log_std);
+      torch::Tensor new_logprob, entropy;
+      if (c.mixture == 1) {
+        new_logprob = gaussian_log_prob(b_actions.index_select(0, idx), m.agent->mean(mb_obs), m.agent->log_std);
+        entropy = gaussian_entropy(m.agent->log_std);
+      } else {
+        const MixtureHeads h = m.agent->heads(mb_obs);
+        new_logprob = mixture_log_prob(b_actions.index_select(0, idx), h.means, h.logits, m.agent->log_std);
+        entropy = -new_logprob.detach().mean();  // logged only (ent_coef is 0): a sample estimate
+      }
       torch::Tensor mb_adv = b_advantages.index_select(0, idx);
       if (c.norm_adv) mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8);
 
@@ -425,20 +479,26 @@ onnx_policy::PolicyWeights Trainer::policy_weights() const {
   w.obs_clip = m.norm.clip;
   w.activation = m.cfg.activation;
   torch::NoGradGuard no_grad;
-  for (const torch::nn::Linear& layer : {m.agent->actor1, m.agent->actor2, m.agent->actor_out}) {
+  auto dense = [](const torch::nn::Linear& layer) {
     onnx_policy::DenseLayer dl;
     const torch::Tensor weight = layer->weight.contiguous(), bias = layer->bias.contiguous();
     dl.out = static_cast<int>(weight.size(0));
     dl.in = static_cast<int>(weight.size(1));
     dl.weight.assign(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel());
     dl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
-    w.layers.push_back(std::move(dl));
-  }
-  // Fold the action affine into the output layer: the exported graph outputs env actions.
+    return dl;
+  };
+  for (const torch::nn::Linear& layer : {m.agent->actor1, m.agent->actor2, m.agent->actor_out})
+    w.layers.push_back(dense(layer));
+  w.components = m.cfg.mixture;
+  if (w.components > 1) w.gate = dense(m.agent->actor_gate);
+  // Fold the action affine into the output layer (every component's rows): the exported graph
+  // outputs env actions.
   onnx_policy::DenseLayer& out = w.layers.back();
   for (int r = 0; r < out.out; ++r) {
-    for (int c = 0; c < out.in; ++c) out.weight[static_cast<size_t>(r) * out.in + c] *= m.action_scale[r];
-    out.bias[r] = m.action_offset[r] + m.action_scale[r] * out.bias[r];
+    const int j = r % Impl::A;
+    for (int c = 0; c < out.in; ++c) out.weight[static_cast<size_t>(r) * out.in + c] *= m.action_scale[j];
+    out.bias[r] = m.action_offset[j] + m.action_scale[j] * out.bias[r];
   }
   w.meta.env = m.env->name();
   w.meta.observation_layout_json = m.env->observation_layout_json();

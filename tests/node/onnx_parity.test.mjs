@@ -32,10 +32,20 @@ function parityFixture(policy) {
   return JSON.parse(fs.readFileSync(out, 'utf8'));
 }
 
-const policy = findPolicy();
-const skip = !policy ? 'no exported policy yet (web/public/policies/plane.onnx or runs/*/policy.onnx; set MMRL_POLICY)' : false;
+// A small mixture policy (PpoConfig::mixture), trained here: its graph picks a component with
+// Hardmax, an op the plain policies do not use.
+function mixturePolicy() {
+  const out = path.join(fixturesDir, 'mixture_run');
+  const policy = path.join(out, 'policy.onnx');
+  if (!fs.existsSync(policy) || fs.statSync(policy).mtimeMs < fs.statSync(nativeCli).mtimeMs) {
+    fs.rmSync(out, { recursive: true, force: true });
+    execFileSync(nativeCli, ['train', '--env', 'plane', '--set', 'mixture=3', '--set', 'num_envs=8', '--set', 'rollout_steps=16',
+      '--set', 'eval_episodes=1', '--steps', '256', '--out', out], { stdio: ['ignore', 'ignore', 'inherit'] });
+  }
+  return policy;
+}
 
-test('onnxruntime-web gives the native evaluator\'s actions', { skip }, async () => {
+async function checkParity(policy) {
   const fx = parityFixture(policy);
   ort.env.wasm.numThreads = 1;  // no worker threads under node
   const session = await ort.InferenceSession.create(new Uint8Array(fs.readFileSync(policy)));
@@ -51,4 +61,11 @@ test('onnxruntime-web gives the native evaluator\'s actions', { skip }, async ()
   }
   assert.ok(worst <= TOL, `action ${at}: ${actions.data[at]} vs native ${fx.actions[at]} (error ${worst})`);
   await session.release();
-});
+}
+
+const policy = findPolicy();
+const skip = !policy ? 'no exported policy yet (web/public/policies/plane.onnx or runs/*/policy.onnx; set MMRL_POLICY)' : false;
+
+test('onnxruntime-web gives the native evaluator\'s actions', { skip }, () => checkParity(policy));
+
+test('onnxruntime-web gives the native evaluator\'s actions for a mixture policy', () => checkParity(mixturePolicy()));

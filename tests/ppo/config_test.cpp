@@ -35,11 +35,15 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   const std::pair<const char*, const char*> bad[] = {
       {"teacher=oracle", "teacher must be"},       {"bc_coef=-1", "bc_coef"},
       {"teacher_momentum=2", "teacher_momentum"},  {"teacher_buffer=-1", "teacher_buffer"},
-      {"bc_batch=-3", "bc_batch"},                 {"teacher_agree=-0.5", "teacher_agree"}};
+      {"bc_batch=-3", "bc_batch"},                 {"teacher_agree=-0.5", "teacher_agree"},
+      {"mixture=0", "mixture must be in 1..16"},   {"mixture=17", "mixture must be in 1..16"}};
   for (const auto& b : bad) {
     PpoConfig fresh;
     CHECK_THROWS_WITH(apply_override(fresh, b.first), Catch::Contains(b.second));
   }
+  PpoConfig mix;
+  apply_override(mix, "ent_coef=0.01");
+  CHECK_THROWS_WITH(apply_override(mix, "mixture=4"), Catch::Contains("mixture > 1 needs ent_coef 0"));
   PpoConfig t;
   apply_override(t, "teacher=planner");
   apply_override(t, "bc_steps=500000");

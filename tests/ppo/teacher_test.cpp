@@ -68,7 +68,9 @@ TEST_CASE("the planner teacher labels obstacle envs and refuses others", "[ppo][
 TEST_CASE("the teacher term pulls the policy towards the teacher, then fades out", "[ppo][teacher][train]") {
   const Database db = build_default_database(7, 1.0, true);
   const SearchIndex index(db);
-  const ppo::PpoConfig c = teacher_config();
+  ppo::PpoConfig c = teacher_config();
+  c.mixture = GENERATE(1, 4);  // the mixture's cloning term pulls too (its nearest component, then the gate)
+  INFO("mixture " << c.mixture);
   ppo::Trainer trainer(c, ppo::make_task_batch("obstacles", db, index, c.num_envs, {true, true}));
   auto probe = ppo::make_task_batch("obstacles", db, index, 32, {true, false});
   const ppo::Teacher teacher = ppo::make_teacher("planner", 1);

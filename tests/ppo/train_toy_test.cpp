@@ -30,7 +30,9 @@ double eval_success(const ppo::Controller& controller) {
 }  // namespace
 
 TEST_CASE("PPO learns the toy goal task far better than a random policy", "[ppo][train]") {
-  const ppo::PpoConfig c = toy_config();
+  ppo::PpoConfig c = toy_config();
+  c.mixture = GENERATE(1, 3);  // a single Gaussian, and a mixture of three
+  INFO("mixture " << c.mixture);
   ppo::Trainer trainer(c, std::make_unique<test::ToyGoalEnv>(c.num_envs));
   ppo::IterationStats first, last;
   while (!trainer.finished()) {
@@ -55,6 +57,7 @@ TEST_CASE("PPO learns the toy goal task far better than a random policy", "[ppo]
 
 TEST_CASE("same seed and threads give the same curve", "[ppo][train]") {
   ppo::PpoConfig c = toy_config();
+  c.mixture = GENERATE(1, 3);
   c.total_steps = 16 * 40 * 3;
   auto run = [&] {
     ppo::Trainer t(c, std::make_unique<test::ToyGoalEnv>(c.num_envs));
@@ -69,6 +72,7 @@ TEST_CASE("same seed and threads give the same curve", "[ppo][train]") {
 
 TEST_CASE("resume from a checkpoint continues exactly", "[ppo][checkpoint]") {
   ppo::PpoConfig c = toy_config();
+  c.mixture = GENERATE(1, 3);
   c.total_steps = 16 * 40 * 4;
   const std::string path = "ppo_resume_test_checkpoint.pt";
 
