@@ -30,6 +30,7 @@ void for_each_field(Config& c, F&& f) {
   f("bc_extra_epochs", c.bc_extra_epochs); f("teacher_momentum", c.teacher_momentum);
   f("teacher_agree", c.teacher_agree); f("teacher_agree_heading", c.teacher_agree_heading);
   f("teacher_buffer", c.teacher_buffer); f("bc_batch", c.bc_batch);
+  f("teacher_ranking", c.teacher_ranking); f("teacher_temperature", c.teacher_temperature);
 }
 
 template <class T>
@@ -145,6 +146,9 @@ void validate(const PpoConfig& c) {
   need(c.teacher_agree >= 0 && std::isfinite(c.teacher_agree), "teacher_agree must be >= 0");
   need(c.teacher_buffer >= 0, "teacher_buffer must be >= 0");
   need(c.bc_batch >= 0, "bc_batch must be >= 0");
+  need(c.teacher_temperature > 0 && std::isfinite(c.teacher_temperature), "teacher_temperature must be > 0");
+  need(!c.teacher_ranking || (c.teacher == "planner" && c.mixture > 1 && c.teacher_buffer == 0),
+       "teacher_ranking needs teacher planner, mixture > 1 (one component per candidate) and teacher_buffer 0");
 }
 
 }  // namespace mmrl::ppo

@@ -63,6 +63,10 @@ struct PpoConfig {
   // cloning term samples bc_batch of them per minibatch; 0 uses this iteration's labels only.
   int teacher_buffer = 0;
   int bc_batch = 0;  // rows per minibatch from the buffer (0: teacher_labels / num_minibatches)
+  // The planner's whole ranking instead of its winner (needs mixture = its 11 candidates): component k's
+  // mean is cloned to candidate k's action, and the gate to softmax(candidate scores / teacher_temperature).
+  bool teacher_ranking = false;
+  float teacher_temperature = 0.5f;  // metres of the planner's score (goal distance)
 };
 
 std::string to_json(const PpoConfig& c);                 // pretty JSON

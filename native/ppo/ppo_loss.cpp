@@ -51,4 +51,11 @@ torch::Tensor mixture_cloning_loss(const torch::Tensor& labels, const torch::Ten
   return (-torch::logsumexp(torch::log_softmax(logits, 1) - sq, 1)).mean();
 }
 
+torch::Tensor ranking_cloning_loss(const torch::Tensor& candidates, const torch::Tensor& target, const torch::Tensor& means,
+                                   const torch::Tensor& logits) {
+  const torch::Tensor fit = (candidates - means).pow(2).sum(-1).mean(1);       // [N]
+  const torch::Tensor ce = -(target * torch::log_softmax(logits, 1)).sum(1);  // [N]
+  return (fit + ce).mean();
+}
+
 }  // namespace mmrl::ppo

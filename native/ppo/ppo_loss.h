@@ -29,5 +29,9 @@ torch::Tensor mixture_log_prob(const torch::Tensor& actions, const torch::Tensor
 // -log sum_k softmax(logits)_k exp(-|label - means_k|^2). For K = 1 it is the squared error
 // |label - mean|^2; for K > 1 the nearest component takes the label and the gate learns to pick it.
 torch::Tensor mixture_cloning_loss(const torch::Tensor& labels, const torch::Tensor& means, const torch::Tensor& logits);
+// Cloning a whole ranking: candidates [N, K, A] (component k's label), target [N, K] (probabilities):
+// mean over rows of sum_k |candidate_k - means_k|^2 / K + cross-entropy(target, softmax(logits)).
+torch::Tensor ranking_cloning_loss(const torch::Tensor& candidates, const torch::Tensor& target, const torch::Tensor& means,
+                                   const torch::Tensor& logits);
 
 }  // namespace mmrl::ppo

@@ -25,4 +25,13 @@ Teacher planner_teacher(PlannerConfig config, int threads);
 Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f, float agree = 0.0f,
                      bool agree_heading = false);
 
+// The teacher's whole ranking (config teacher_ranking): for each labelled env, every candidate the
+// planner plays (size of them, planner_candidates' order: actions count x size x 12, scores count x size).
+using RankingTeacher = std::function<void(BatchEnv& batch, const int* envs, int count, float* actions, float* scores)>;
+struct Ranking {
+  RankingTeacher label;
+  int size = 0;
+};
+Ranking make_ranking_teacher(const std::string& name, int threads, float momentum = 0.0f);
+
 }  // namespace mmrl::ppo

@@ -77,6 +77,10 @@ struct Trainer::Impl {
   // Teacher labels of this iteration: raw observations and the teacher's actions in unit space.
   Teacher teacher;
   std::vector<float> bc_raw_obs, bc_u;
+  // teacher_ranking: every candidate of each label, unit actions (rows x K x A) and the gate's target
+  // probabilities (rows x K).
+  Ranking ranking;
+  std::vector<float> bc_cand_u, bc_cand_p;
   // Aggregated labels (teacher_buffer > 0): a ring of raw observations and unit actions, sized once
   // in the constructor; agg_rows of them are filled, agg_next is written next.
   std::vector<float> agg_raw_obs, agg_u;
@@ -175,6 +179,12 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   if (!config.teacher.empty())
     m.teacher = make_teacher(config.teacher, config.threads, config.teacher_momentum, config.teacher_agree,
                              config.teacher_agree_heading);
+  if (config.teacher_ranking) {
+    m.ranking = make_ranking_teacher(config.teacher, config.threads, config.teacher_momentum);
+    if (m.ranking.size != config.mixture)
+      throw std::invalid_argument("Trainer: teacher_ranking needs mixture " + std::to_string(m.ranking.size) +
+                                  " (one component per planner candidate), config says " + std::to_string(config.mixture));
+  }
 }
 
 Trainer::~Trainer() = default;
@@ -222,6 +232,10 @@ IterationStats Trainer::iterate() {
   m.bc_u.resize(static_cast<size_t>(labels_per_step) * T * A);
   std::vector<int> label_envs(labels_per_step);
   std::vector<float> label_actions(static_cast<size_t>(labels_per_step) * A), label_hints(label_actions.size());
+  const int R = c.teacher_ranking ? m.ranking.size : 0;
+  std::vector<float> cand_actions(static_cast<size_t>(labels_per_step) * R * A), cand_scores(static_cast<size_t>(labels_per_step) * R);
+  m.bc_cand_u.resize(static_cast<size_t>(labels_per_step) * T * R * A);
+  m.bc_cand_p.resize(static_cast<size_t>(labels_per_step) * T * R);
   double teacher_seconds = 0;
 
   m.env->reset(iteration_seed(c.seed, m.iteration), m.raw_obs.data());
@@ -239,7 +253,24 @@ IterationStats Trainer::iterate() {
         label_envs[k] = (t * labels_per_step + k) % n;
         m.to_env_actions(&mean[static_cast<size_t>(label_envs[k]) * A], 1, &label_hints[static_cast<size_t>(k) * A]);
       }
-      m.teacher(*m.env, label_envs.data(), labels_per_step, label_actions.data(), label_hints.data());
+      if (R == 0) {
+        m.teacher(*m.env, label_envs.data(), labels_per_step, label_actions.data(), label_hints.data());
+      } else {
+        m.ranking.label(*m.env, label_envs.data(), labels_per_step, cand_actions.data(), cand_scores.data());
+        for (int k = 0; k < labels_per_step; ++k) {
+          const float* sc = &cand_scores[static_cast<size_t>(k) * R];
+          const int best = static_cast<int>(std::max_element(sc, sc + R) - sc);  // the winner, as planner_action picks
+          std::copy_n(&cand_actions[(static_cast<size_t>(k) * R + best) * A], A, &label_actions[static_cast<size_t>(k) * A]);
+          float* u = &m.bc_cand_u[static_cast<size_t>(bc_rows + k) * R * A];
+          for (int r = 0; r < R * A; ++r)
+            u[r] = std::clamp((cand_actions[static_cast<size_t>(k) * R * A + r] - m.action_offset[r % A]) / m.action_scale[r % A],
+                              -5.0f, 5.0f);
+          float* p = &m.bc_cand_p[static_cast<size_t>(bc_rows + k) * R];
+          double z = 0;
+          for (int r = 0; r < R; ++r) z += (p[r] = static_cast<float>(std::exp((sc[r] - sc[best]) / c.teacher_temperature)));
+          for (int r = 0; r < R; ++r) p[r] = static_cast<float>(p[r] / z);
+        }
+      }
       for (int k = 0; k < labels_per_step; ++k, ++bc_rows) {
         const float* o = &m.raw_obs[static_cast<size_t>(label_envs[k]) * d];
         std::copy(o, o + d, &m.bc_raw_obs[static_cast<size_t>(bc_rows) * d]);
@@ -341,6 +372,8 @@ IterationStats Trainer::iterate() {
   if (src_rows > 0) m.norm.normalize(src_raw, bc_obs.data(), static_cast<int>(src_rows));
   const torch::Tensor b_bc_obs = as_tensor(bc_obs.data(), {src_rows, d});
   const torch::Tensor b_bc_u = as_tensor(src_u, {src_rows, A});
+  const torch::Tensor b_bc_cand_u = as_tensor(m.bc_cand_u.data(), {R > 0 ? bc_rows : 0, R, A});
+  const torch::Tensor b_bc_cand_p = as_tensor(m.bc_cand_p.data(), {R > 0 ? bc_rows : 0, R});
   const int64_t bc_mb = !aggregated ? bc_rows / c.num_minibatches
                                     : std::min<int64_t>(src_rows, c.bc_batch > 0 ? c.bc_batch : c.teacher_labels / c.num_minibatches);
   std::vector<int64_t> bc_order(aggregated ? bc_mb * c.num_minibatches : bc_rows);
@@ -357,7 +390,8 @@ IterationStats Trainer::iterate() {
     const torch::Tensor obs = b_bc_obs.index_select(0, bidx), labels = b_bc_u.index_select(0, bidx);
     if (c.mixture == 1) return (m.agent->mean(obs) - labels).pow(2).sum(1).mean();
     const MixtureHeads h = m.agent->heads(obs);
-    return mixture_cloning_loss(labels, h.means, h.logits);
+    if (R == 0) return mixture_cloning_loss(labels, h.means, h.logits);
+    return ranking_cloning_loss(b_bc_cand_u.index_select(0, bidx), b_bc_cand_p.index_select(0, bidx), h.means, h.logits);
   };
   double sum_bc = 0;
   double sum_pl = 0, sum_vl = 0, sum_kl = 0, sum_cf = 0, sum_ent = 0;

@@ -69,36 +69,87 @@ void validate(const PlannerConfig& c) {
   if (!(c.hint_tolerance >= 0.0f) || !std::isfinite(c.hint_tolerance)) fail("hint_tolerance must be >= 0");
 }
 
-void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* action12, const float* hint12) {
-  validate(c);
-  const ObstacleEnv world = imagined(env, c);
-  const Vec3 pos = env.matcher().root_position();
-  const Vec3 to_goal = env.goal() - pos;
-  const float bearing = std::atan2(to_goal.x(), to_goal.z());
-  struct Candidate {
-    float score;
-    float action[ActionLayout::kSize];
-  };
-  std::vector<Candidate> candidates;
-  // Heading of the current motion (database root velocity of the frame playing), world frame.
-  const Vec3 v = env.matcher().root_rotation() * env.matcher().database().root_velocities[env.matcher().frame()];
-  const Vec2 motion(v.x(), v.z());
-  const bool moving = c.momentum > 0.0f && motion.norm() > 0.2f;
-  auto consider = [&](const Vec3& subgoal, float speed, const float* first = nullptr) {
+namespace {
+
+struct Candidate {
+  float score;
+  float action[ActionLayout::kSize];
+};
+
+// Plays candidates in `world` (the imagined env) for the character of `env`.
+struct CandidateSet {
+  const ObstacleEnv& env;
+  const ObstacleEnv world;
+  const PlannerConfig& c;
+  Vec3 pos;
+  Vec2 motion;
+  bool moving;
+  std::vector<Candidate> list;
+
+  CandidateSet(const ObstacleEnv& e, const PlannerConfig& config) : env(e), world(imagined(e, config)), c(config) {
+    pos = env.matcher().root_position();
+    // Heading of the current motion (database root velocity of the frame playing), world frame.
+    const Vec3 v = env.matcher().root_rotation() * env.matcher().database().root_velocities[env.matcher().frame()];
+    motion = Vec2(v.x(), v.z());
+    moving = c.momentum > 0.0f && motion.norm() > 0.2f;
+  }
+
+  void consider(const Vec3& subgoal, float speed, const float* first = nullptr) {
     Candidate k;
     k.score = rollout_score(world, subgoal, speed, c, k.action, first);
     const Vec2 dir(subgoal.x() - pos.x(), subgoal.z() - pos.z());
     if (moving && k.score > -c.collision_cost * 0.5f && dir.norm() > 1e-3f)
       k.score += c.momentum * dir.normalized().dot(motion.normalized());
-    candidates.push_back(k);
-  };
-  for (float speed : c.speeds)
-    for (float off : c.heading_offsets_deg) {
-      const float h = bearing + off * kPi / 180.0f;
-      const Vec3 subgoal = off == 0.0f ? env.goal() : pos + Vec3(std::sin(h), 0.0f, std::cos(h)) * c.subgoal_distance;
-      consider(subgoal, speed);
-    }
-  if (c.stop_candidate) consider(pos, 0.0f);
+    list.push_back(k);
+  }
+
+  // The fixed candidates, in planner_candidates' order.
+  void add_fixed() {
+    const Vec3 to_goal = env.goal() - pos;
+    const float bearing = std::atan2(to_goal.x(), to_goal.z());
+    for (float speed : c.speeds)
+      for (float off : c.heading_offsets_deg) {
+        const float h = bearing + off * kPi / 180.0f;
+        const Vec3 subgoal = off == 0.0f ? env.goal() : pos + Vec3(std::sin(h), 0.0f, std::cos(h)) * c.subgoal_distance;
+        consider(subgoal, speed);
+      }
+    if (c.stop_candidate) consider(pos, 0.0f);
+  }
+};
+
+// What the env would play anyway (it clamps to the database's range): a teacher's label is then
+// the executed action, not a request beyond what the database holds.
+void clamp_to_database(const ObstacleEnv& env, float* action12) {
+  float clamped[ActionLayout::kSize];
+  if (sanitize_action(env.matcher().database(), action12, clamped))
+    std::copy(clamped, clamped + ActionLayout::kSize, action12);
+}
+
+}  // namespace
+
+int planner_candidate_count(const PlannerConfig& c) {
+  return static_cast<int>(c.speeds.size() * c.heading_offsets_deg.size()) + (c.stop_candidate ? 1 : 0);
+}
+
+void planner_candidates(const ObstacleEnv& env, const PlannerConfig& c, float* actions, float* scores) {
+  validate(c);
+  CandidateSet set(env, c);
+  set.add_fixed();
+  for (size_t k = 0; k < set.list.size(); ++k) {
+    float* a = actions + k * ActionLayout::kSize;
+    std::copy(set.list[k].action, set.list[k].action + ActionLayout::kSize, a);
+    clamp_to_database(env, a);
+    scores[k] = set.list[k].score;
+  }
+}
+
+void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* action12, const float* hint12) {
+  validate(c);
+  CandidateSet set(env, c);
+  set.add_fixed();
+  const Vec3& pos = set.pos;
+  std::vector<Candidate>& candidates = set.list;
+  auto consider = [&](const Vec3& subgoal, float speed, const float* first) { set.consider(subgoal, speed, first); };
   // With a hint, the hint itself is a candidate too: played first, then the baseline on along its
   // path's end direction. Where it is good enough its label is the hint, so the student keeps what it
   // does there instead of being pulled to the nearest of the fixed offsets.
@@ -134,12 +185,8 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
       if (d < nearest) nearest = d, chosen = &k;
     }
   }
-  for (int j = 0; j < ActionLayout::kSize; ++j) action12[j] = chosen->action[j];
-  // What the env would play anyway (it clamps to the database's range); a teacher's label is then
-  // the executed action, not a request beyond what the database holds.
-  float clamped[ActionLayout::kSize];
-  if (sanitize_action(env.matcher().database(), action12, clamped))
-    for (int j = 0; j < ActionLayout::kSize; ++j) action12[j] = clamped[j];
+  std::copy(chosen->action, chosen->action + ActionLayout::kSize, action12);
+  clamp_to_database(env, action12);
 }
 
 }  // namespace mmrl

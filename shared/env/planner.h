@@ -43,6 +43,12 @@ struct PlannerConfig {
 
 void validate(const PlannerConfig& c);  // throws std::invalid_argument with the reason
 
+// Every fixed candidate, played as planner_action plays it (momentum included, no hint): for
+// each speed, each heading offset, then the stop candidate. actions: count x 12 (normalized, what
+// the env would play), scores: count. A teacher that passes on the whole ranking, not only its winner.
+int planner_candidate_count(const PlannerConfig& c);
+void planner_candidates(const ObstacleEnv& env, const PlannerConfig& c, float* actions, float* scores);
+
 // Action (12, normalized) chosen for `env` now. `env` is not changed. `hint12` (optional, 12
 // normalized): the action someone else would take, see hint_tolerance.
 void planner_action(const ObstacleEnv& env, const PlannerConfig& config, float* action12,

@@ -147,3 +147,24 @@ TEST_CASE("planner with hint_heading keeps a good enough hinted heading", "[env]
   CHECK(std::equal(kept, kept + ActionLayout::kSize, played));  // the label is the hint itself
   CHECK(std::abs(heading_deg(snapped) - heading_deg(played)) > 1.0f);
 }
+
+TEST_CASE("planner candidates: every candidate's action and score, the best is the planner's action", "[env][planner]") {
+  const ObstacleEnv env = blocked_scene();
+  PlannerConfig c;
+  c.momentum = 0.6f;
+  const int k = planner_candidate_count(c);
+  REQUIRE(k == static_cast<int>(c.speeds.size() * c.heading_offsets_deg.size()) + 1);
+  std::vector<float> actions(static_cast<size_t>(k) * ActionLayout::kSize), scores(k);
+  planner_candidates(env, c, actions.data(), scores.data());
+  // Candidate 0 heads straight for the goal, into the disc: a collision. The stop (last) does not collide.
+  CHECK(scores[0] < -c.collision_cost * 0.5f);
+  CHECK(scores[k - 1] > -c.collision_cost * 0.5f);
+  const int best = static_cast<int>(std::max_element(scores.begin(), scores.end()) - scores.begin());
+  CHECK(scores[best] > scores[k - 1]);  // walking round beats standing
+  float chosen[ActionLayout::kSize];
+  planner_action(env, c, chosen);
+  CHECK(std::equal(chosen, chosen + ActionLayout::kSize, &actions[static_cast<size_t>(best) * ActionLayout::kSize]));
+  // Without the stop candidate there is one fewer.
+  c.stop_candidate = false;
+  CHECK(planner_candidate_count(c) == k - 1);
+}

@@ -63,3 +63,13 @@ TEST_CASE("mixture log-prob and cloning loss match the closed forms", "[ppo][los
           Approx(-std::log(0.25 * std::exp(-5.0) + 0.75 * std::exp(-4.0))).epsilon(1e-5));
   }
 }
+
+TEST_CASE("ranking cloning loss: each component fits its candidate, the gate the target", "[ppo][loss]") {
+  // One row, two components in 1-D: means 0 and 2, candidates 1 and 2, target (0.25, 0.75), gate (0, log 3).
+  const auto means = torch::tensor(std::vector<float>{0.0f, 2.0f}).view({1, 2, 1});
+  const auto candidates = torch::tensor(std::vector<float>{1.0f, 2.0f}).view({1, 2, 1});
+  const auto target = torch::tensor(std::vector<float>{0.25f, 0.75f}).view({1, 2});
+  const auto logits = torch::tensor(std::vector<float>{0.0f, std::log(3.0f)}).view({1, 2});
+  const double fit = (1.0 + 0.0) / 2, ce = -(0.25 * std::log(0.25) + 0.75 * std::log(0.75));
+  CHECK(ranking_cloning_loss(candidates, target, means, logits).item<double>() == Approx(fit + ce).epsilon(1e-5));
+}

@@ -69,8 +69,11 @@ TEST_CASE("the teacher term pulls the policy towards the teacher, then fades out
   const Database db = build_default_database(7, 1.0, true);
   const SearchIndex index(db);
   ppo::PpoConfig c = teacher_config();
-  c.mixture = GENERATE(1, 4);  // the mixture's cloning term pulls too (its nearest component, then the gate)
-  INFO("mixture " << c.mixture);
+  // A single Gaussian; a mixture (its nearest component, then the gate); a mixture cloning the ranking.
+  const auto [mixture, ranking] = GENERATE(table<int, bool>({{1, false}, {4, false}, {11, true}}));
+  c.mixture = mixture;
+  c.teacher_ranking = ranking;
+  INFO("mixture " << c.mixture << ", ranking " << c.teacher_ranking);
   ppo::Trainer trainer(c, ppo::make_task_batch("obstacles", db, index, c.num_envs, {true, true}));
   auto probe = ppo::make_task_batch("obstacles", db, index, 32, {true, false});
   const ppo::Teacher teacher = ppo::make_teacher("planner", 1);
@@ -81,6 +84,7 @@ TEST_CASE("the teacher term pulls the policy towards the teacher, then fades out
   // The same run without the teacher term, for comparison.
   ppo::PpoConfig plain_config = c;
   plain_config.teacher = "";
+  plain_config.teacher_ranking = false;
   ppo::Trainer plain(plain_config, ppo::make_task_batch("obstacles", db, index, c.num_envs, {true, true}));
   while (!plain.finished()) plain.iterate();
   const double without = distance_to_teacher(plain, *probe, teacher);
@@ -92,6 +96,16 @@ TEST_CASE("the teacher term pulls the policy towards the teacher, then fades out
   for (size_t k = 1; k < stats.size(); ++k) CHECK(stats[k].bc_weight < stats[k - 1].bc_weight);
   CHECK(stats.front().bc_loss > 0.0);
   CHECK(stats.back().teacher_seconds > 0.0);
+}
+
+TEST_CASE("a ranking teacher needs one mixture component per candidate", "[ppo][teacher]") {
+  const Database db = build_default_database(7, 1.0, true);
+  const SearchIndex index(db);
+  ppo::PpoConfig c = teacher_config();
+  c.mixture = 4;
+  c.teacher_ranking = true;
+  CHECK_THROWS_WITH(ppo::Trainer(c, ppo::make_task_batch("obstacles", db, index, c.num_envs, {true, true})),
+                    Catch::Contains("teacher_ranking needs mixture 11"));
 }
 
 TEST_CASE("without a teacher the term is off", "[ppo][teacher]") {
