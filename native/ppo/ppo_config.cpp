@@ -144,6 +144,7 @@ void validate(const PpoConfig& c) {
   need(c.bc_extra_epochs >= 0, "bc_extra_epochs must be >= 0");
   need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
   need(c.teacher_agree >= 0 && std::isfinite(c.teacher_agree), "teacher_agree must be >= 0");
+  need(!c.teacher_agree_heading || c.teacher_agree > 0, "teacher_agree_heading needs teacher_agree > 0 (else it does nothing)");
   need(c.teacher_buffer >= 0, "teacher_buffer must be >= 0");
   need(c.bc_batch >= 0, "bc_batch must be >= 0");
   need(c.teacher_temperature > 0 && std::isfinite(c.teacher_temperature), "teacher_temperature must be > 0");

@@ -67,6 +67,7 @@ void validate(const PlannerConfig& c) {
   if (!std::isfinite(c.collision_cost) || !std::isfinite(c.sight)) fail("collision_cost and sight must be finite");
   if (!(c.momentum >= 0.0f) || !(c.momentum < 1.0f)) fail("momentum must be in [0, 1) (below the success score)");
   if (!(c.hint_tolerance >= 0.0f) || !std::isfinite(c.hint_tolerance)) fail("hint_tolerance must be >= 0");
+  if (c.hint_heading && !(c.hint_tolerance > 0.0f)) fail("hint_heading needs hint_tolerance > 0 (else it does nothing)");
 }
 
 namespace {

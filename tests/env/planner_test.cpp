@@ -93,6 +93,9 @@ TEST_CASE("planner config errors are reported", "[env][planner]") {
   c = PlannerConfig{};
   c.momentum = 1.0f;  // would outweigh a success
   CHECK_THROWS_AS(planner_action(env, c, a), std::invalid_argument);
+  c = PlannerConfig{};
+  c.hint_heading = true;  // without a tolerance it would do nothing
+  CHECK_THROWS_WITH(planner_action(env, c, a), Catch::Contains("hint_heading needs hint_tolerance"));
 }
 
 TEST_CASE("planner with momentum still walks round the disc", "[env][planner]") {
