@@ -9,6 +9,7 @@
 #include "native/onnx/onnx_controller.h"
 #include "native/ppo/baseline_controller.h"
 #include "native/ppo/eval_report.h"
+#include "native/ppo/noisy_controller.h"
 #include "native/ppo/planner_controller.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
@@ -21,6 +22,8 @@ using namespace mmrl;
 struct EvalArgs {
   std::string policy, controller, env, db, cache = "runs/.cache", json;
   int episodes = 100;
+  float action_noise = 0.0f;
+  uint64_t noise_seed = 1;
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
 };
@@ -52,6 +55,8 @@ void run_eval(const EvalArgs& a) {
     controller = a.controller == "planner" ? ppo::planner_controller(a.planner) : ppo::baseline_controller();
     label = a.controller;
   }
+  controller = ppo::with_action_noise(std::move(controller), a.action_noise, a.noise_seed);
+  if (a.action_noise > 0) label += " + action noise " + std::to_string(a.action_noise);
   const ppo::EvalResult r = ppo::evaluate(*batch, controller, a.seed, batch->step_seconds());
   std::printf("%s", ppo::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
   std::printf("  eval wall time    %.2f s\n", r.seconds);
@@ -72,6 +77,10 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
   cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
   cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
+  cmd->add_option("--action-noise", a->action_noise,
+                  "add Gaussian noise to every action: std in units of each dim's half range (the policy's unit space)")
+      ->capture_default_str();
+  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str();
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str();
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
