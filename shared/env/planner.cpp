@@ -150,7 +150,6 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   set.add_fixed();
   const Vec3& pos = set.pos;
   std::vector<Candidate>& candidates = set.list;
-  auto consider = [&](const Vec3& subgoal, float speed, const float* first) { set.consider(subgoal, speed, first); };
   // With a hint, the hint itself is a candidate too: played first, then the baseline on along its
   // path's end direction. Where it is good enough its label is the hint, so the student keeps what it
   // does there instead of being pulled to the nearest of the fixed offsets.
@@ -164,7 +163,7 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
     // the bearing of its last point alone would lag the heading it turns to.
     const Vec3 ahead(hint_world[4] - hint_world[2], 0.0f, hint_world[5] - hint_world[3]);
     const Vec3 on = ahead.norm() > 0.05f ? pos + ahead.normalized() * c.subgoal_distance : pos;  // else: stands
-    for (float speed : c.speeds) consider(on, speed, hint_clean);
+    for (float speed : c.speeds) set.consider(on, speed, hint_clean);
   }
   // The best score wins (the first on ties); with a hint, the closest of those near the best.
   const Candidate* chosen = &candidates.front();
