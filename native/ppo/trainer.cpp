@@ -106,6 +106,11 @@ struct Trainer::Impl {
     for (int i = 0; i < rows; ++i)
       for (int j = 0; j < A; ++j) out[i * A + j] = action_offset[j] + action_scale[j] * u[i * A + j];
   }
+  // The inverse, for teacher labels: clamped to +-5 in unit space.
+  void to_unit_actions(const float* a, int rows, float* u) const {
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < A; ++j) u[i * A + j] = std::clamp((a[i * A + j] - action_offset[j]) / action_scale[j], -5.0f, 5.0f);
+  }
 
   int num_iterations() const {
     const int64_t b = batch_size(cfg);
@@ -118,19 +123,17 @@ struct Trainer::Impl {
                float* logits_out = nullptr) const {
     torch::InferenceMode guard;
     const torch::Tensor x = as_tensor(const_cast<float*>(obs_norm), {rows, d});
-    if (cfg.mixture == 1) {
-      const torch::Tensor m = agent->mean(x).contiguous();
-      std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
-    } else {
+    torch::Tensor m;
+    if (cfg.mixture > 1 && means_out) {
       const MixtureHeads h = agent->heads(x);
-      const torch::Tensor m = most_probable_mean(h).contiguous();
-      std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
-      if (means_out) {
-        const torch::Tensor all = h.means.contiguous(), lg = h.logits.contiguous();
-        std::copy(all.data_ptr<float>(), all.data_ptr<float>() + all.numel(), means_out);
-        std::copy(lg.data_ptr<float>(), lg.data_ptr<float>() + lg.numel(), logits_out);
-      }
+      m = most_probable_mean(h).contiguous();
+      const torch::Tensor all = h.means.contiguous(), lg = h.logits.contiguous();
+      std::copy(all.data_ptr<float>(), all.data_ptr<float>() + all.numel(), means_out);
+      std::copy(lg.data_ptr<float>(), lg.data_ptr<float>() + lg.numel(), logits_out);
+    } else {
+      m = agent->mean(x).contiguous();
     }
+    std::copy(m.data_ptr<float>(), m.data_ptr<float>() + rows * A, mean_out);
     if (value_out) {
       const torch::Tensor v = agent->value(x).contiguous();
       std::copy(v.data_ptr<float>(), v.data_ptr<float>() + rows, value_out);
@@ -261,10 +264,7 @@ IterationStats Trainer::iterate() {
           const float* sc = &cand_scores[static_cast<size_t>(k) * R];
           const int best = static_cast<int>(std::max_element(sc, sc + R) - sc);  // the winner, as planner_action picks
           std::copy_n(&cand_actions[(static_cast<size_t>(k) * R + best) * A], A, &label_actions[static_cast<size_t>(k) * A]);
-          float* u = &m.bc_cand_u[static_cast<size_t>(bc_rows + k) * R * A];
-          for (int r = 0; r < R * A; ++r)
-            u[r] = std::clamp((cand_actions[static_cast<size_t>(k) * R * A + r] - m.action_offset[r % A]) / m.action_scale[r % A],
-                              -5.0f, 5.0f);
+          m.to_unit_actions(&cand_actions[static_cast<size_t>(k) * R * A], R, &m.bc_cand_u[static_cast<size_t>(bc_rows + k) * R * A]);
           float* p = &m.bc_cand_p[static_cast<size_t>(bc_rows + k) * R];
           double z = 0;
           for (int r = 0; r < R; ++r) z += (p[r] = static_cast<float>(std::exp((sc[r] - sc[best]) / c.teacher_temperature)));
@@ -274,9 +274,7 @@ IterationStats Trainer::iterate() {
       for (int k = 0; k < labels_per_step; ++k, ++bc_rows) {
         const float* o = &m.raw_obs[static_cast<size_t>(label_envs[k]) * d];
         std::copy(o, o + d, &m.bc_raw_obs[static_cast<size_t>(bc_rows) * d]);
-        for (int j = 0; j < A; ++j)
-          m.bc_u[static_cast<size_t>(bc_rows) * A + j] =
-              std::clamp((label_actions[k * A + j] - m.action_offset[j]) / m.action_scale[j], -5.0f, 5.0f);
+        m.to_unit_actions(&label_actions[static_cast<size_t>(k) * A], 1, &m.bc_u[static_cast<size_t>(bc_rows) * A]);
       }
       teacher_seconds += seconds_since(t_teacher);
     }
