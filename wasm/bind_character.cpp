@@ -54,6 +54,19 @@ val act(const CharacterHandle& h, const val& action) {
   });
 }
 
+val search_proposals(const CharacterHandle& h, const val& action, int proposals, float std_unit) {
+  return guard([&] {
+    const std::vector<float> a = floats_from_js(action, ActionLayout::kSize, "action");
+    float played[ActionLayout::kSize];
+    const int k = get(h).search_proposals(a.data(), proposals, std_unit, played);
+    val out = val::object();
+    out.set("action", float32_copy(played, ActionLayout::kSize));
+    out.set("proposal", k);
+    out.set("micros", get(h).last_lookahead_micros());
+    return out;
+  });
+}
+
 val baseline_action(const CharacterHandle& h) {
   return guard([&] {
     float a[ActionLayout::kSize];
@@ -135,6 +148,7 @@ EMSCRIPTEN_BINDINGS(mmrl_character) {
       .function("observationLayout", &observation_layout)
       .function("observe", &observe)
       .function("act", &act)
+      .function("searchProposals", &search_proposals)
       .function("baselineAction", &baseline_action)
       .function("advance", &advance)
       .function("positions", &positions)

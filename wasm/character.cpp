@@ -41,7 +41,8 @@ void Character::reset(uint64_t seed) {
   env_->reset(rng);
   if (!env_->target(goal_)) goal_ = Vec3::Zero();
   steps_ = 0;
-  last_search_us_ = 0.0;
+  last_search_us_ = last_lookahead_us_ = 0.0;
+  proposal_rng_.seed(seed ^ 0x9e3779b97f4a7c15ull);
 #ifdef MMRL_HAS_OBSTACLE_ENV
   update_obstacles();
 #endif
@@ -89,6 +90,22 @@ Character::ActResult Character::act(const float* action12) {
   r.frame = s.frame;
   r.cost = s.cost;
   return r;
+}
+
+int Character::search_proposals(const float* action12, int proposals, float std_unit, float* out12) {
+#ifdef MMRL_HAS_OBSTACLE_ENV
+  if (!obstacle_) throw std::invalid_argument("searchProposals: only the obstacle task has a look-ahead");
+  ProposalSearchConfig c;
+  c.proposals = proposals;
+  c.std_unit = std_unit;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int k = mmrl::search_proposals(*obstacle_, c, action12, proposal_rng_, out12);
+  last_lookahead_us_ = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  return k;
+#else
+  (void)action12, (void)proposals, (void)std_unit, (void)out12;
+  throw std::invalid_argument("searchProposals: the obstacle task is not in this build");
+#endif
 }
 
 void Character::baseline_action(float* out12) const { mmrl::baseline_action(matcher(), goal_, baseline_, out12); }

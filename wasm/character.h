@@ -14,6 +14,7 @@
 #include "shared/env/plane_env.h"
 #if __has_include("shared/env/obstacle_env.h")
 #include "shared/env/obstacle_env.h"
+#include "shared/env/proposal_search.h"
 #define MMRL_HAS_OBSTACLE_ENV 1
 #endif
 
@@ -40,6 +41,11 @@ class Character {
   const std::vector<float>& observe();
 
   ActResult act(const float* action12);
+  // Obstacle task: the run-time search among `proposals` proposals around the policy's action
+  // (shared/env/proposal_search.h): writes the action to play and returns which proposal it is
+  // (0: the action itself). Throws in the plane task and for a NaN/inf action.
+  int search_proposals(const float* action12, int proposals, float std_unit, float* out12);
+  double last_lookahead_micros() const { return last_lookahead_us_; }
   void baseline_action(float* out12) const;
   void advance(float dt);
   // 3 future ground points (x,z) then 3 facing directions (x,z), in world, for an action.
@@ -70,6 +76,8 @@ class Character {
   std::vector<float> obstacles_;
   int steps_ = 0;
   double last_search_us_ = 0.0;
+  double last_lookahead_us_ = 0.0;
+  std::mt19937_64 proposal_rng_;  // the search's samples; seeded by reset
   BaselineConfig baseline_;
 };
 

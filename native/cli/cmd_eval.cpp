@@ -1,5 +1,6 @@
 // `mmrl eval`: fixed evaluation episodes for an ONNX policy (run by the native ONNX evaluator)
 // or the spring baseline; prints success ratio, time to target (mean, std, median), return.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "native/ppo/eval_report.h"
 #include "native/ppo/noisy_controller.h"
 #include "native/ppo/planner_controller.h"
+#include "native/ppo/search_controller.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
 #include "shared/env/curriculum.h"
@@ -23,6 +25,8 @@ struct EvalArgs {
   std::string policy, controller, env, db, cache = "runs/.cache", json;
   int episodes = 100;
   float action_noise = 0.0f;
+  int proposals = 0;  // > 0: search among that many proposals (ProposalSearchConfig)
+  ProposalSearchConfig search;
   uint64_t noise_seed = 1;
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
@@ -57,8 +61,24 @@ void run_eval(const EvalArgs& a) {
   }
   controller = ppo::with_action_noise(std::move(controller), a.action_noise, a.noise_seed);
   if (a.action_noise > 0) label += " + action noise " + std::to_string(a.action_noise);
+  auto search_log = std::make_shared<ppo::SearchLog>();
+  if (a.proposals > 0) {
+    if (env != "obstacles") throw std::runtime_error("eval: --proposals needs the obstacle task");
+    ProposalSearchConfig search = a.search;
+    search.proposals = a.proposals;
+    search.look.horizon = a.planner.horizon;
+    controller = ppo::with_proposal_search(std::move(controller), search, a.noise_seed, search_log);
+    label += " + search of " + std::to_string(a.proposals) + " proposals";
+  }
   const ppo::EvalResult r = ppo::evaluate(*batch, controller, a.seed, batch->step_seconds());
   std::printf("%s", ppo::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
+  if (a.proposals > 0) {
+    long steps = 0;
+    for (int len : r.lengths) steps += len;
+    const long replaced = search_log->replaced_in(r);
+    std::printf("  sample played     %ld of %ld steps (%.1f%%; else the policy's own action)\n", replaced, steps,
+                100.0 * replaced / std::max(1L, steps));
+  }
   std::printf("  eval wall time    %.2f s\n", r.seconds);
   if (!a.json.empty()) std::ofstream(a.json) << ppo::eval_json(label, r) << "\n";
 }
@@ -76,6 +96,11 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)");
   cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
   cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
+  cmd->add_option("--proposals", a->proposals,
+                  "obstacles: search at run time among the action and K-1 samples around it; the first that "
+                  "survives a look-ahead of --planner-horizon steps is played (--noise-seed seeds the samples)");
+  cmd->add_option("--proposal-std", a->search.std_unit, "std of those samples, in units of each dim's half range")
+      ->capture_default_str();
   cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
   cmd->add_option("--action-noise", a->action_noise,
                   "add Gaussian noise to every action: std in units of each dim's half range (the policy's unit space)")

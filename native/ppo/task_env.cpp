@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "shared/env/action_codec.h"
 #include "shared/env/obstacle_env.h"
 #include "shared/env/plane_env.h"
 #include "shared/env/vec_env.h"
@@ -27,12 +28,8 @@ class VecBatch : public BatchEnv {
   }
   Env* env(int i) override { return vec_ ? &vec_->env(i) : nullptr; }
   void action_affine(float* offset, float* scale) const override {
-    const Database& db = *index_->database();
-    for (int j = 0; j < action_size(); ++j) {
-      const int k = feature::kTrajectoryBegin + j;
-      offset[j] = 0.0f;  // the database mean: an untrained policy walks the average trajectory
-      scale[j] = std::max(1e-3f, 0.5f * (db.feature_max[k] - db.feature_min[k]));
-    }
+    std::fill(offset, offset + action_size(), 0.0f);  // the database mean: an untrained policy walks the average trajectory
+    action_unit_scale(*index_->database(), scale);
   }
 
   void reset(uint64_t seed, float* obs) override {

@@ -3,6 +3,8 @@
 
 #include "shared/db/features.h"
 
+#include <algorithm>
+
 namespace mmrl {
 
 void encode_action(const Database& db, const float* raw12, float* action12) {
@@ -29,6 +31,13 @@ void action_to_world(const Matcher& m, const float* action12, float* out12) {
     out12[2 * i + 1] = p.z();
     out12[6 + 2 * i] = dir.x();
     out12[6 + 2 * i + 1] = dir.z();
+  }
+}
+
+void action_unit_scale(const Database& db, float* scale12) {
+  for (int j = 0; j < ActionLayout::kSize; ++j) {
+    const int k = feature::kTrajectoryBegin + j;
+    scale12[j] = std::max(1e-3f, 0.5f * (db.feature_max[k] - db.feature_min[k]));
   }
 }
 

@@ -13,4 +13,8 @@ void decode_action(const Database& db, const float* action12, float* raw12);  //
 // out12 = 3 future points (x,z) then 3 facings (x,z), for overlays.
 void action_to_world(const Matcher& m, const float* action12, float* out12);
 
+// Half the database's range of each of the 12 normalized action numbers (at least 1e-3): the unit
+// a policy's actions are scaled by (the trainer explores in it) and noise is measured in.
+void action_unit_scale(const Database& db, float* scale12);
+
 }  // namespace mmrl

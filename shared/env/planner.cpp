@@ -104,6 +104,31 @@ struct CandidateSet {
     list.push_back(k);
   }
 
+  // A given action (clean: sanitized) as a candidate: played first, then the baseline on along its
+  // path's end direction, once per speed. Returns the best of those scores (a collision: below
+  // -collision_cost / 2).
+  float consider_action(const float* clean) {
+    float world12[ActionLayout::kSize];
+    action_to_world(env.matcher(), clean, world12);
+    // Where the path is heading at its end (+40 -> +60 frames): a spring path bends late, so the
+    // bearing of its last point alone would lag the heading it turns to.
+    const Vec3 ahead(world12[4] - world12[2], 0.0f, world12[5] - world12[3]);
+    const Vec3 on = ahead.norm() > 0.05f ? pos + ahead.normalized() * c.subgoal_distance : pos;  // else: stands
+    float best = -std::numeric_limits<float>::infinity();
+    for (float speed : c.speeds) {
+      consider(on, speed, clean);
+      best = std::max(best, list.back().score);
+    }
+    return best;
+  }
+
+  const Candidate& best() const {  // the first on ties
+    const Candidate* chosen = &list.front();
+    for (const Candidate& k : list)
+      if (k.score > chosen->score) chosen = &k;
+    return *chosen;
+  }
+
   // The fixed candidates, in planner_candidates' order.
   void add_fixed() {
     const Vec3 to_goal = env.goal() - pos;
@@ -148,27 +173,17 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   validate(c);
   CandidateSet set(env, c);
   set.add_fixed();
-  const Vec3& pos = set.pos;
   std::vector<Candidate>& candidates = set.list;
   // With a hint, the hint itself is a candidate too: played first, then the baseline on along its
   // path's end direction. Where it is good enough its label is the hint, so the student keeps what it
   // does there instead of being pulled to the nearest of the fixed offsets.
   const bool use_hint = hint12 && c.hint_tolerance > 0.0f;
-  float hint_world[ActionLayout::kSize], hint_clean[ActionLayout::kSize];
+  float hint_clean[ActionLayout::kSize];
   const bool hint_candidate =
       use_hint && c.hint_heading && sanitize_action(env.matcher().database(), hint12, hint_clean);
-  if (hint_candidate) {
-    action_to_world(env.matcher(), hint_clean, hint_world);
-    // Where the hinted path is heading at its end (+40 -> +60 frames): a spring path bends late, so
-    // the bearing of its last point alone would lag the heading it turns to.
-    const Vec3 ahead(hint_world[4] - hint_world[2], 0.0f, hint_world[5] - hint_world[3]);
-    const Vec3 on = ahead.norm() > 0.05f ? pos + ahead.normalized() * c.subgoal_distance : pos;  // else: stands
-    for (float speed : c.speeds) set.consider(on, speed, hint_clean);
-  }
+  if (hint_candidate) set.consider_action(hint_clean);
   // The best score wins (the first on ties); with a hint, the closest of those near the best.
-  const Candidate* chosen = &candidates.front();
-  for (const Candidate& k : candidates)
-    if (k.score > chosen->score) chosen = &k;
+  const Candidate* chosen = &set.best();
   if (use_hint) {
     const float best = chosen->score;
     float nearest = std::numeric_limits<float>::infinity();
@@ -187,6 +202,24 @@ void planner_action(const ObstacleEnv& env, const PlannerConfig& c, float* actio
   }
   std::copy(chosen->action, chosen->action + ActionLayout::kSize, action12);
   clamp_to_database(env, action12);
+}
+
+int choose_safe_proposal(const ObstacleEnv& env, const PlannerConfig& c, const float* proposals, int count,
+                         float* action12) {
+  validate(c);
+  if (c.speeds.empty()) throw std::invalid_argument("choose_safe_proposal: needs speeds to continue a proposal at");
+  CandidateSet set(env, c);
+  int chosen = -1;
+  float chosen_score = -std::numeric_limits<float>::infinity();
+  float clean[ActionLayout::kSize];
+  for (int k = 0; k < count; ++k) {
+    if (!sanitize_action(env.matcher().database(), proposals + k * ActionLayout::kSize, clean)) continue;
+    const float score = set.consider_action(clean);
+    if (score > chosen_score) chosen_score = score, chosen = k;
+    if (k == 0 && score > -c.collision_cost * 0.5f) break;  // the first proposal survives: it is played
+  }
+  if (chosen >= 0) sanitize_action(env.matcher().database(), proposals + chosen * ActionLayout::kSize, action12);
+  return chosen;
 }
 
 }  // namespace mmrl

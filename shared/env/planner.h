@@ -54,4 +54,14 @@ void planner_candidates(const ObstacleEnv& env, const PlannerConfig& c, float* a
 void planner_action(const ObstacleEnv& env, const PlannerConfig& config, float* action12,
                     const float* hint12 = nullptr);
 
+// A look-ahead that only chooses among a policy's own proposals (count x 12, normalized: its action
+// first, then samples around it; proposal_search.h). Each is played in the imagined env, then the
+// baseline on along its path's end direction (once per speed), for `horizon` steps, and scored as
+// the planner scores its candidates. If the first survives the horizon it is the action (the rest
+// are not played); else the best-scoring proposal is (the first on ties). Every action played is one
+// the policy proposed. Writes it clamped to the database and returns its index; -1 (nothing
+// written) if no proposal is finite. Needs config.speeds.
+int choose_safe_proposal(const ObstacleEnv& env, const PlannerConfig& config, const float* proposals, int count,
+                         float* action12);
+
 }  // namespace mmrl

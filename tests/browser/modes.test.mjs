@@ -37,6 +37,32 @@ test('obstacle mode runs 60 s simulated with no NaN in any joint', async (t) => 
   await page.close();
 });
 
+test('obstacle mode: the run-time search plays a sample only when the action would collide; it switches off', async (t) => {
+  const { page, problems } = await openPage(env);
+  await waitReady(page);
+  await page.evaluate(() => {
+    const h = window.__mmrl;
+    h.setPaused(true); h.setMode('obstacles'); h.setLevel(10); h.setController('rl');
+  });
+  await page.evaluate(() => window.__mmrl.simulate(20));
+  const on = await page.evaluate(() => window.__mmrl.searchStats());
+  assert.equal(on.on, true, 'on by default with the RL policy');
+  assert.ok(on.steps >= 90, `${on.steps} searched steps in 20 s`);  // one per 0.2 s step
+  assert.ok(on.sampled > 0 && on.sampled < on.steps, `a sample in ${on.sampled} of ${on.steps} steps`);
+  assert.ok(Number.isFinite(on.ms) && on.ms > 0);
+  t.diagnostic(`search: a sample in ${on.sampled} of ${on.steps} steps, look-ahead ${on.ms.toFixed(2)} ms per step (running mean)`);
+  await page.evaluate(() => { window.__mmrl.setSearch(false); });
+  await page.evaluate(() => window.__mmrl.simulate(5));
+  const off = await page.evaluate(() => window.__mmrl.searchStats());
+  assert.equal(off.on, false);
+  assert.equal(off.steps, on.steps, 'no search while it is off');
+  assert.equal(off.declined, false, 'no declined trajectory is shown');
+  await page.evaluate(() => { window.__mmrl.setController('baseline'); window.__mmrl.setSearch(true); });
+  assert.equal(await page.evaluate(() => window.__mmrl.searchStats().on), false, 'the baseline is never searched');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('crowd mode: 50 characters with their own targets stay finite and spread out', async (t) => {
   const { page, problems } = await openPage(env);
   await waitReady(page);

@@ -37,4 +37,13 @@ inline ObstacleEnv& walking_start(ObstacleEnv& env, uint64_t seed) {
   }
 }
 
+// Walking start at the origin facing +Z, one disc on the straight line to a goal 5 m ahead.
+inline ObstacleEnv blocked_scene() {
+  ObstacleEnv env(env_database(), env_index());
+  walking_start(env, 1);
+  env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);
+  env.set_scene({disc(Vec2(0.0f, 2.5f), 0.6f)}, Vec3(0.0f, 0.0f, 5.0f));
+  return env;
+}
+
 }  // namespace mmrl::test

@@ -12,18 +12,10 @@
 using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
+using mmrl::test::blocked_scene;
 using mmrl::test::disc;
 
 namespace {
-
-// Walking start at the origin facing +Z, one disc on the straight line to a goal 5 m ahead.
-ObstacleEnv blocked_scene() {
-  ObstacleEnv env(env_database(), env_index());
-  mmrl::test::walking_start(env, 1);
-  env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);
-  env.set_scene({disc(Vec2(0.0f, 2.5f), 0.6f)}, Vec3(0.0f, 0.0f, 5.0f));
-  return env;
-}
 
 template <class Act>
 StepInfo run(ObstacleEnv& env, Act act) {

@@ -116,3 +116,41 @@ test('the obstacle task shows drifting discs and its sensor in the observation',
   assert.ok(ch.obstacles().length > 0);
   ch.delete();
 });
+
+test('the run-time search plays the action while it is safe and a sample when it is not', () => {
+  const K = 21;
+  let steps = 0, replaced = 0, episodes = 0, micros = 0;
+  for (let seed = 20; seed < 24; ++seed) {  // level 10 scenes, the obstacle-blind baseline proposing
+    const ch = new M.Character(db, index, 'obstacles', seed);
+    for (let t = 0; t < 60; ++t) {
+      const s = ch.status();
+      if (s.collision || s.success) break;
+      const proposed = ch.baselineAction();
+      const alone = ch.searchProposals(proposed, 1, 0.45).action;  // one proposal: the action as the env plays it
+      const r = ch.searchProposals(proposed, K, 0.45);
+      assert.ok(r.action instanceof Float32Array && r.action.length === 12 && r.action.every(Number.isFinite));
+      assert.ok(Number.isInteger(r.proposal) && r.proposal >= 0 && r.proposal < K);
+      if (r.proposal === 0) assert.deepEqual(Array.from(r.action), Array.from(alone));
+      replaced += r.proposal > 0 ? 1 : 0;
+      micros += r.micros;
+      ch.act(r.action);
+      for (let k = 0; k < 12; ++k) ch.advance(1 / 60);
+      ++steps;
+    }
+    ++episodes;
+    ch.delete();
+  }
+  assert.ok(replaced > 0 && replaced < steps, `samples played in ${replaced} of ${steps} steps`);
+  console.log(`# search of ${K}: a sample in ${replaced} of ${steps} steps, ${(micros / steps / 1000).toFixed(2)} ms per step (mean)`);
+});
+
+test('the run-time search refuses the plane task, a NaN action and 0 proposals', () => {
+  const plane = new M.Character(db, index, 'plane', 3);
+  assert.throws(() => plane.searchProposals(plane.baselineAction(), 8, 0.45), /only the obstacle task/);
+  plane.delete();
+  const ch = new M.Character(db, index, 'obstacles', 3);
+  assert.throws(() => ch.searchProposals(new Float32Array(12).fill(NaN), 8, 0.45), /not finite/);
+  assert.throws(() => ch.searchProposals(ch.baselineAction(), 0, 0.45), /proposals must be in 1\.\.1000/);
+  assert.throws(() => ch.searchProposals(new Float32Array(3), 8, 0.45), /action/);
+  ch.delete();
+});

@@ -16,10 +16,13 @@ const ui = createUi();
 const view = createScene(document.getElementById('app'));
 const marker = createTargetMarker(view.scene);
 const trajectory = createTrajectoryOverlay(view.scene);
+// The policy's own trajectory, shown when the run-time search played one of its samples instead.
+const declined = createTrajectoryOverlay(view.scene, { colors: [0xd04a4a, 0xd04a4a, 0xd04a4a], line: 0xa03030 });
 const obstacleView = createObstacleView(view.scene);
 const settings = {
   mode: params.get('mode') || 'plane', controller: params.get('controller') || 'rl',
   speed: Number(params.get('speed') || 1), overlays: true, level: 0, paused: false,
+  search: params.get('search') !== '0',
 };
 const hook = { ready: false, errors: ui.errors, mode: settings.mode, controller: settings.controller, timings: {} };
 window.__mmrl = hook;
@@ -64,6 +67,7 @@ async function start() {
   hook.policies = { plane: !!policies.plane, obstacles: !!policies.obstacles };
 
   world = new World(M, db, index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50) });
+  world.setSearch(settings.search);
   const ch0 = world.agents[0].ch;
   characters = new CharacterView(view.scene, db.jointNames(), db.jointParents(), Float32Array.from(ch0.positions()), world.crowdSize);
   crowdTargets = createCrowdTargets(view.scene, world.crowdSize);
@@ -105,7 +109,10 @@ function buildGui() {
   gui.add(settings, 'speed', 0, 8, 0.05).name('playback speed');
   gui.add(settings, 'overlays').name('trajectory + frame');
   gui.add(settings, 'paused');
-  if (world.obstaclesAvailable) gui.add(settings, 'level', 0, 10, 1).name('obstacle level').onChange((l) => world.setLevel(l));
+  if (world.obstaclesAvailable) {
+    gui.add(settings, 'level', 0, 10, 1).name('obstacle level').onChange((l) => world.setLevel(l));
+    gui.add(settings, 'search').name('look-ahead search').onChange((on) => world.setSearch(on));
+  }
 }
 
 function installInput() {
@@ -173,6 +180,8 @@ function draw(dt) {
   if (world.mode !== 'crowd') { marker.group.position.set(a0.target[0], 0, a0.target[1]); marker.tick(dt); }
   trajectory.group.visible = settings.overlays && world.mode !== 'crowd';
   if (trajectory.group.visible) trajectory.set(a0.traj, root);
+  declined.group.visible = trajectory.group.visible && !!a0.proposal;
+  if (declined.group.visible) declined.set(a0.proposal, root);
   if (world.mode === 'obstacles') obstacleView.set(world.obstacles());
   for (const ev of world.events.splice(0)) {
     if (ev === 'collision') { flashUntil = world.simTime + 0.4; document.body.classList.add('flash'); }
@@ -184,6 +193,7 @@ function draw(dt) {
     ['fps', fps.toFixed(0)],
     ['search', `${world.searchMicros.toFixed(0)} µs`],
     ['policy', world.policy() ? `${world.policyMs.toFixed(2)} ms` : 'baseline'],
+    ...(world.searching() ? [['look-ahead', `${world.searchStats.ms.toFixed(1)} ms, sample ${(100 * world.searchStats.sampled / Math.max(1, world.searchStats.steps)).toFixed(0)}%`]] : []),
     ['speed', `${a0.ch.speed().toFixed(2)} m/s`],
     ['to target', `${a0.ch.goalDistance().toFixed(2)} m`],
     ['sim time', `${world.simTime.toFixed(1)} s`],
@@ -211,6 +221,8 @@ Object.assign(hook, {
   observationSize: () => world.agents[0].ch.observationSize(),
   stats: () => ({ fps, searchMicros: world.searchMicros, policyMs: world.policyMs, policyRuns: world.policyRuns, ...hook.timings, agents: world.agents.length }),
   counts: () => ({ ...world.counts }),
+  setSearch: (on) => { settings.search = !!on; world.setSearch(on); gui?.controllersRecursive().forEach((c) => c.updateDisplay()); },
+  searchStats: () => ({ on: world.searching(), ...world.searchStats, declined: !!world.agents[0].proposal }),
   loseContext: () => { const ext = view.renderer.getContext().getExtension('WEBGL_lose_context'); ext.loseContext(); return ext; },
 });
 

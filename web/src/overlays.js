@@ -23,15 +23,15 @@ export function createTargetMarker(scene) {
   };
 }
 
-export function createTrajectoryOverlay(scene) {
+// colors: the +20/+40/+60-frame points; line: the dashed path through them.
+export function createTrajectoryOverlay(scene, { colors = [0x2bb673, 0x23a0d6, 0x8b5cf6], line: lineColor = 0x1f5f8b } = {}) {
   const group = new THREE.Group();
-  const colors = [0x2bb673, 0x23a0d6, 0x8b5cf6];
   const dots = colors.map((c) => new THREE.Mesh(new THREE.SphereGeometry(0.07, 14, 10),
     new THREE.MeshBasicMaterial({ color: c, depthTest: false, transparent: true })));
   const arrows = colors.map((c) => new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.5, c, 0.2, 0.12));
   for (const a of arrows) { a.line.material.depthTest = false; a.cone.material.depthTest = false; a.renderOrder = 2; }
   const lineGeo = new THREE.BufferGeometry().setAttribute('position', new THREE.Float32BufferAttribute(new Float32Array(12), 3));
-  const line = new THREE.Line(lineGeo, new THREE.LineDashedMaterial({ color: 0x1f5f8b, dashSize: 0.1, gapSize: 0.06, depthTest: false, transparent: true }));
+  const line = new THREE.Line(lineGeo, new THREE.LineDashedMaterial({ color: lineColor, dashSize: 0.1, gapSize: 0.06, depthTest: false, transparent: true }));
   for (const d of dots) d.renderOrder = 2;
   line.renderOrder = 1;
   group.add(line, ...dots, ...arrows);

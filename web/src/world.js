@@ -18,6 +18,11 @@ export class World {
     this.mode = 'plane'; this.controller = policies.plane ? 'rl' : 'baseline';
     this.level = 0; this.agents = []; this.simTime = 0; this.nextStep = 0;
     this.searchMicros = 0; this.policyMs = 0; this.policyRuns = 0; this.episode = 0;
+    // Obstacle task, RL policy: the run-time search among the policy's own proposals
+    // (shared/env/proposal_search.h): its action while a 2 s look-ahead survives it, else the best of
+    // `proposals - 1` samples around it. 41 at std 0.45 is what docs/OBSTACLES.md measured.
+    this.search = { on: true, proposals: 41, std: 0.45 };
+    this.searchStats = { steps: 0, sampled: 0, ms: 0 };
     this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
     this.counts = { collision: 0, success: 0, timeout: 0 };
     this.obstaclesAvailable = this._probe('obstacles');
@@ -60,6 +65,9 @@ export class World {
     if (c === 'rl' && !this.policies[this._envOf(this.mode)]) throw new Error(`no RL policy loaded for the ${this._envOf(this.mode)} task`);
     this.controller = c;
   }
+
+  setSearch(on) { this.search.on = !!on; }
+  searching() { return this.search.on && this.mode === 'obstacles' && !!this.policy(); }
 
   setLevel(level) { this.level = level; this.applyLevel(); }
   applyLevel() { for (const a of this.agents) if (a.ch.setLevel) a.ch.setLevel(this.level); }
@@ -107,6 +115,14 @@ export class World {
     let us = 0;
     this.agents.forEach((a, i) => {
       a.action = actions ? Float32Array.from(actions.subarray(i * 12, i * 12 + 12)) : Float32Array.from(a.ch.baselineAction());
+      a.proposal = null;  // the policy's own action, when the search played a sample instead
+      if (policy && this.search.on && this.mode === 'obstacles' && a.action.every(Number.isFinite)) {
+        const s = a.ch.searchProposals(a.action, this.search.proposals, this.search.std);
+        const st = this.searchStats;
+        st.steps++; st.sampled += s.proposal > 0 ? 1 : 0;
+        st.ms += (s.micros / 1000 - st.ms) * (st.steps > 1 ? 0.1 : 1);
+        if (s.proposal > 0) { a.proposal = Float32Array.from(a.ch.trajectoryWorld(a.action)); a.action = Float32Array.from(s.action); }
+      }
       const r = a.ch.act(a.action);
       a.frame = r.frame; a.rejected = r.rejected;
       us += a.ch.lastSearchMicros();
