@@ -137,7 +137,7 @@ void validate(const PpoConfig& c) {
   need(c.threads > 0, "threads must be > 0");
   need(c.obs_clip >= 0, "obs_clip must be >= 0");
   need(c.eval_episodes > 0, "eval_episodes must be > 0");
-  need(c.teacher.empty() || c.teacher == "planner", "teacher must be \"\" or \"planner\"");
+  need(c.teacher.empty() || c.teacher == "planner" || c.teacher == "search", "teacher must be \"\", \"planner\" or \"search\"");
   need(c.teacher_labels > 0, "teacher_labels must be > 0");
   need(c.bc_coef >= 0 && std::isfinite(c.bc_coef), "bc_coef must be >= 0");
   need(c.bc_steps >= 0, "bc_steps must be >= 0");

@@ -1,6 +1,8 @@
 #include "native/ppo/teacher.h"
 
 #include <algorithm>
+#include <cstring>
+#include <random>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -36,7 +38,30 @@ PlannerConfig teacher_planner(float momentum) {
   return c;
 }
 
+// Seeds a label's samples from the student's action there: the same state and student give the
+// same label, so a resumed run labels as the uninterrupted one does.
+uint64_t seed_of(const float* action12) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes
+  unsigned char bytes[sizeof(float) * ActionLayout::kSize];
+  std::memcpy(bytes, action12, sizeof(bytes));
+  for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+  return h;
+}
+
 }  // namespace
+
+Teacher search_teacher(ProposalSearchConfig config, int threads) {
+  validate(config);
+  return [config, threads](BatchEnv& batch, const int* envs, int count, float* actions, const float* hints) {
+    if (!hints) throw std::invalid_argument("the search teacher needs the student's actions");
+    const int A = BatchEnv::action_size();
+    for_each_obstacle_env(batch, envs, count, threads, [&](int k, const ObstacleEnv& env) {
+      const float* student = hints + k * A;
+      std::mt19937_64 rng(seed_of(student));
+      search_proposals(env, config, student, rng, actions + k * A);  // throws on a NaN student
+    });
+  };
+}
 
 Teacher planner_teacher(PlannerConfig config, int threads) {
   validate(config);
@@ -55,7 +80,8 @@ Teacher make_teacher(const std::string& name, int threads, float momentum, float
     c.hint_heading = agree_heading;
     return planner_teacher(c, threads);
   }
-  throw std::runtime_error("unknown teacher '" + name + "' (known: planner)");
+  if (name == "search") return search_teacher(ProposalSearchConfig{}, threads);
+  throw std::runtime_error("unknown teacher '" + name + "' (known: planner, search)");
 }
 
 Ranking make_ranking_teacher(const std::string& name, int threads, float momentum) {

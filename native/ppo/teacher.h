@@ -9,6 +9,7 @@
 
 #include "native/ppo/batch_env.h"
 #include "shared/env/planner.h"
+#include "shared/env/proposal_search.h"
 
 namespace mmrl::ppo {
 
@@ -19,9 +20,16 @@ using Teacher = std::function<void(BatchEnv& batch, const int* envs, int count, 
 // The look-ahead planner with `config`, spread over `threads` threads; obstacle envs only.
 Teacher planner_teacher(PlannerConfig config, int threads);
 
+// The policy searching at run time (shared/env/proposal_search.h) as the teacher of the policy
+// itself: the label is what the search plays around the student's action (its action where that
+// is safe for 2 s, else the best of the samples around it), so the student learns to do what its
+// search would. Needs the hints (the student's actions); the samples are seeded from them.
+Teacher search_teacher(ProposalSearchConfig config, int threads);
+
 // "planner": the look-ahead planner (shared/env/planner.h) in its cheaper teacher setting
 // (10 headings, one speed, 10 steps, PlannerConfig::momentum = `momentum`, hint_tolerance =
-// `agree`, hint_heading = `agree_heading`), spread over `threads` threads. Throws on unknown names.
+// `agree`, hint_heading = `agree_heading`), spread over `threads` threads; "search": search_teacher
+// with the default ProposalSearchConfig (momentum and agree unused). Throws on unknown names.
 Teacher make_teacher(const std::string& name, int threads, float momentum = 0.0f, float agree = 0.0f,
                      bool agree_heading = false);
 

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -9,6 +10,9 @@
 #include "native/ppo/teacher.h"
 #include "native/ppo/trainer.h"
 #include "shared/db/database_sources.h"
+#include "shared/env/baseline.h"
+#include "shared/env/curriculum.h"
+#include "shared/env/plane_env.h"
 
 using namespace mmrl;
 
@@ -63,6 +67,42 @@ TEST_CASE("the planner teacher labels obstacle envs and refuses others", "[ppo][
   plane->reset(1, pobs.data());
   CHECK_THROWS_WITH(ppo::make_teacher("planner", 1)(*plane, envs, 2, a1.data(), nullptr), Catch::Contains("obstacle envs"));
   CHECK_THROWS_WITH(ppo::make_teacher("oracle", 1), Catch::Contains("unknown teacher"));
+}
+
+TEST_CASE("the search teacher labels with what the run-time search plays around the student", "[ppo][teacher]") {
+  const Database db = build_default_database(7, 1.0, true);
+  const SearchIndex index(db);
+  const int n = 6, A = 12;
+  auto batch = ppo::make_task_batch("obstacles", db, index, n, {true, false});
+  batch->set_level(kCurriculumMaxLevel);
+  std::vector<float> obs(n * batch->observation_size()), hints(n * A), a1(n * A), a2(n * A);
+  batch->reset(3, obs.data());
+  std::vector<int> envs(n);
+  for (int i = 0; i < n; ++i) {
+    envs[i] = i;
+    baseline_action(batch->env(i)->matcher(), dynamic_cast<const ObstacleEnv*>(batch->env(i))->goal(), {}, &hints[i * A]);
+  }
+  ppo::make_teacher("search", 1)(*batch, envs.data(), n, a1.data(), hints.data());
+  ppo::make_teacher("search", 2)(*batch, envs.data(), n, a2.data(), hints.data());
+  CHECK(a1 == a2);  // seeded from the student's action, not from the thread or the call
+  for (int i = 0; i < n; ++i) {
+    const auto& env = *dynamic_cast<const ObstacleEnv*>(batch->env(i));
+    float own[12];
+    REQUIRE(sanitize_action(db, &hints[i * A], own));
+    if (std::equal(own, own + A, &a1[i * A])) continue;  // the student's own action: kept
+    // A sample instead: the student's action fails the look-ahead and the sample beats it.
+    std::vector<float> pair(own, own + A);
+    pair.insert(pair.end(), &a1[i * A], &a1[i * A] + A);
+    float chosen[12];
+    PlannerConfig look;
+    look.speeds = {1.6f};
+    CHECK(choose_safe_proposal(env, look, pair.data(), 2, chosen) == 1);
+  }
+  CHECK_THROWS_WITH(ppo::make_teacher("search", 1)(*batch, envs.data(), n, a1.data(), nullptr),
+                    Catch::Contains("student's actions"));
+  std::fill(hints.begin(), hints.end(), std::nanf(""));
+  CHECK_THROWS_WITH(ppo::make_teacher("search", 1)(*batch, envs.data(), n, a1.data(), hints.data()),
+                    Catch::Contains("not finite"));
 }
 
 TEST_CASE("the teacher term pulls the policy towards the teacher, then fades out", "[ppo][teacher][train]") {
