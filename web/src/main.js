@@ -213,7 +213,7 @@ Object.assign(hook, {
   setMode: (m) => { if (m === 'obstacles' && !world.obstaclesAvailable) throw new Error('obstacles not available'); applyMode(m); },
   setSpeed: (s) => { settings.speed = s; },
   setPaused: (p) => { settings.paused = p; },
-  setLevel: (l) => { settings.level = l; world.setLevel(l); },
+  setLevel: (l) => { settings.level = l; world.setLevel(l); gui?.controllersRecursive().forEach((c) => c.updateDisplay()); },
   simulate: async (seconds, chunk = 1 / 30) => { for (let t = 0; t < seconds - 1e-9; t += chunk) await simulate(Math.min(chunk, seconds - t)); },
   groundToScreen: (x, z) => view.toScreen(x, 0, z),
   obstaclesAvailable: () => world.obstaclesAvailable,
