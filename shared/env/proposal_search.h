@@ -5,7 +5,7 @@
 // best-scoring sample is played. Every action played is one the policy proposed; the look-ahead only
 // picks. Measured (docs/OBSTACLES.md, fifth session), 200 episodes at level 10: the shipped obstacle
 // policy goes from 0.735-0.780 alone to 0.905-0.915 with 41 proposals (three episode seeds); the
-// obstacle-blind baseline with the same search reaches about 0.49, so the proposals carry the skill.
+// obstacle-blind baseline with the same search reaches 0.595-0.630, so the proposals carry the skill.
 #include <random>
 
 #include "shared/env/planner.h"
