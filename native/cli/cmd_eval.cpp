@@ -97,8 +97,9 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
   cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
   cmd->add_option("--proposals", a->proposals,
-                  "obstacles: search at run time among the action and K-1 samples around it; the first that "
-                  "survives a look-ahead of --planner-horizon steps is played (--noise-seed seeds the samples)");
+                  "obstacles: search at run time among the action and K-1 samples around it: the action is played "
+                  "if it survives a look-ahead of --planner-horizon steps, else the best-scoring sample "
+                  "(--noise-seed seeds the samples)");
   cmd->add_option("--proposal-std", a->search.std_unit, "std of those samples, in units of each dim's half range")
       ->capture_default_str();
   cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();

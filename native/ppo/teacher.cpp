@@ -17,7 +17,7 @@ void for_each_obstacle_env(BatchEnv& batch, const int* envs, int count, int thre
   std::vector<const ObstacleEnv*> targets(count);
   for (int k = 0; k < count; ++k) {
     targets[k] = dynamic_cast<const ObstacleEnv*>(batch.env(envs[k]));
-    if (!targets[k]) throw std::runtime_error("the planner needs obstacle envs (--env obstacles)");
+    if (!targets[k]) throw std::runtime_error("the teacher needs obstacle envs (--env obstacles)");
   }
   auto range = [&](int begin, int end) {
     for (int k = begin; k < end; ++k) work(k, *targets[k]);

@@ -215,10 +215,12 @@ int choose_safe_proposal(const ObstacleEnv& env, const PlannerConfig& c, const f
   for (int k = 0; k < count; ++k) {
     if (!sanitize_action(env.matcher().database(), proposals + k * ActionLayout::kSize, clean)) continue;
     const float score = set.consider_action(clean);
-    if (score > chosen_score) chosen_score = score, chosen = k;
+    if (score > chosen_score) {
+      chosen_score = score, chosen = k;
+      std::copy(clean, clean + ActionLayout::kSize, action12);
+    }
     if (k == 0 && score > -c.collision_cost * 0.5f) break;  // the first proposal survives: it is played
   }
-  if (chosen >= 0) sanitize_action(env.matcher().database(), proposals + chosen * ActionLayout::kSize, action12);
   return chosen;
 }
 
