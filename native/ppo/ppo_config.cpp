@@ -18,6 +18,7 @@ void for_each_field(Config& c, F&& f) {
   f("env", c.env); f("total_steps", c.total_steps); f("seed", c.seed); f("threads", c.threads);
   f("num_envs", c.num_envs); f("rollout_steps", c.rollout_steps);
   f("hidden", c.hidden); f("activation", c.activation); f("init_log_std", c.init_log_std);
+  f("final_std", c.final_std);
   f("mixture", c.mixture);
   f("obs_clip", c.obs_clip);
   f("learning_rate", c.learning_rate); f("anneal_lr", c.anneal_lr); f("gamma", c.gamma);
@@ -126,6 +127,7 @@ void validate(const PpoConfig& c) {
   need(c.rollout_steps > 0, "rollout_steps must be > 0");
   need(c.total_steps > 0, "total_steps must be > 0");
   need(c.hidden > 0, "hidden must be > 0");
+  need(c.final_std >= 0 && std::isfinite(c.final_std), "final_std must be >= 0 (0: the std is learned)");
   need(c.mixture >= 1 && c.mixture <= 16, "mixture must be in 1..16");
   need(c.mixture == 1 || c.ent_coef == 0, "mixture > 1 needs ent_coef 0 (a mixture's entropy has no closed form)");
   need(c.activation == "tanh" || c.activation == "relu", "activation must be \"tanh\" or \"relu\"");

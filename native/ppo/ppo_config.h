@@ -19,6 +19,9 @@ struct PpoConfig {
   int hidden = 128;
   std::string activation = "tanh";  // "tanh" or "relu"
   float init_log_std = -0.5f;
+  // > 0: the action std is not learned; it falls linearly from exp(init_log_std) to final_std over
+  // the run, so the last iterations train (and label, with a teacher) the sharp policy that is evaluated.
+  float final_std = 0.0f;
   // > 1: the actor is a mixture of this many Gaussians (agent.h); its deterministic action is the
   // most probable component's mean. Needs ent_coef 0 (a mixture's entropy has no closed form).
   int mixture = 1;

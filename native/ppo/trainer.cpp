@@ -156,6 +156,7 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   torch::set_num_threads(config.threads);
   torch::manual_seed(config.seed);
   m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std, config.mixture);
+  if (config.final_std > 0) m.agent->log_std.requires_grad_(false);  // scheduled, not learned (iterate)
   m.optimizer = std::make_unique<torch::optim::Adam>(
       m.agent->parameters(), torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
   m.norm = RunningNorm(m.d);
@@ -206,6 +207,13 @@ IterationStats Trainer::iterate() {
   for (auto& group : m.optimizer->param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
   st.learning_rate = lr;
+  if (c.final_std > 0) {
+    // Linear in std, from exp(init_log_std) at step 0 to final_std at total_steps.
+    const double frac = std::min(1.0, static_cast<double>(m.global_step) / c.total_steps);
+    const double sd = std::exp(static_cast<double>(c.init_log_std)) * (1.0 - frac) + c.final_std * frac;
+    torch::NoGradGuard no_grad;
+    m.agent->log_std.fill_(std::log(sd));
+  }
 
   // ---- Rollout: one batched forward per step for all envs.
   const auto t_rollout = Clock::now();

@@ -36,7 +36,7 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
       {"teacher=oracle", "teacher must be"},       {"bc_coef=-1", "bc_coef"},
       {"teacher_momentum=2", "teacher_momentum"},  {"teacher_buffer=-1", "teacher_buffer"},
       {"bc_batch=-3", "bc_batch"},                 {"teacher_agree=-0.5", "teacher_agree"},
-      {"mixture=0", "mixture must be in 1..16"},   {"mixture=17", "mixture must be in 1..16"},
+      {"final_std=-0.1", "final_std"}, {"mixture=0", "mixture must be in 1..16"},   {"mixture=17", "mixture must be in 1..16"},
       {"teacher_ranking=true", "teacher_ranking needs"}, {"teacher_temperature=0", "teacher_temperature"},
       {"teacher_agree_heading=true", "teacher_agree_heading needs teacher_agree > 0"}};
   for (const auto& b : bad) {

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -68,6 +69,29 @@ TEST_CASE("same seed and threads give the same curve", "[ppo][train]") {
   const auto a = run(), b = run();
   CHECK(a.first == b.first);
   CHECK(a.second == b.second);
+}
+
+TEST_CASE("final_std: the std is scheduled linearly to final_std, not learned, and the task is still learned",
+          "[ppo][train]") {
+  ppo::PpoConfig c = toy_config();
+  c.final_std = 0.05f;
+  ppo::Trainer trainer(c, std::make_unique<test::ToyGoalEnv>(c.num_envs));
+  const double half_log_2pi_e = 0.5 * std::log(2.0 * M_PI * M_E);
+  const double start = std::exp(static_cast<double>(c.init_log_std));
+  int64_t step_before = 0;
+  while (!trainer.finished()) {
+    const ppo::IterationStats st = trainer.iterate();
+    const double frac = static_cast<double>(step_before) / c.total_steps;
+    const double sd = start * (1.0 - frac) + c.final_std * frac;
+    INFO("iteration " << st.iteration);
+    CHECK(st.entropy == Approx(12 * (std::log(sd) + half_log_2pi_e)).epsilon(1e-5));  // Gaussian entropy, 12 dims
+    step_before = st.steps;
+  }
+  CHECK(step_before == c.total_steps);
+  const double trained = eval_success([&](ppo::BatchEnv&, const float* obs, int n, float* a) {
+    trainer.act_mean(obs, n, a);
+  });
+  CHECK(trained >= 0.9);
 }
 
 TEST_CASE("resume from a checkpoint continues exactly", "[ppo][checkpoint]") {
