@@ -7,6 +7,10 @@ let env;
 before(async () => { env = await launch(); });
 after(async () => { await env?.close(); });
 
+// Whether the panel shows the control named `name`.
+const panelShows = (page, name) => page.evaluate((n) => [...document.querySelectorAll('.lil-gui .lil-controller')]
+  .some((c) => c.querySelector('.lil-name')?.textContent === n && c.offsetParent !== null), name);
+
 // Simulates `seconds` in 1 s pieces and checks every joint of every character after each.
 async function runFinite(page, seconds) {
   for (let s = 0; s < seconds; s++) {
@@ -21,13 +25,26 @@ async function runFinite(page, seconds) {
 test('obstacle mode runs 60 s simulated with no NaN in any joint', async (t) => {
   const { page, problems } = await openPage(env);
   await waitReady(page);
-  if (!(await page.evaluate(() => window.__mmrl.obstaclesAvailable()))) {
-    t.skip('this wasm build has no obstacle task yet (Character(..., "obstacles", ...) throws)');
-    await page.close(); return;
-  }
+  assert.ok(await page.evaluate(() => window.__mmrl.obstaclesAvailable()), 'the wasm build has the obstacle task');
+  assert.equal(await panelShows(page, 'playback speed'), true);
+  assert.equal(await panelShows(page, 'obstacle level'), false, 'the obstacle settings are hidden in the plane mode');
   await page.evaluate(() => { window.__mmrl.setPaused(true); window.__mmrl.setMode('obstacles'); window.__mmrl.setLevel(3); });
   assert.equal(await page.evaluate(() => window.__mmrl.mode), 'obstacles');
+  assert.equal(await panelShows(page, 'obstacle level'), true);
+  assert.equal(await panelShows(page, 'look-ahead search'), true);
+  // The marker stands on the env's own goal, from the first episode on and after every reset.
+  const markerOnGoal = async (when) => {
+    // A few drawn frames, then paused: the marker is where the last frame drew it.
+    await page.evaluate(() => window.__mmrl.setPaused(false));
+    await page.waitForTimeout(300);
+    await page.evaluate(() => window.__mmrl.setPaused(true));
+    await page.waitForTimeout(100);
+    const [m, g] = await page.evaluate(() => [window.__mmrl.markerPosition(), window.__mmrl.goal()]);
+    assert.ok(Math.hypot(m[0] - g[0], m[1] - g[2]) < 1e-4, `${when}: marker ${m} vs goal ${g}`);
+  };
+  await markerOnGoal('first episode');
   await runFinite(page, 60);
+  await markerOnGoal('after 60 s');
   const counts = await page.evaluate(() => window.__mmrl.counts());
   t.diagnostic(`episodes ended in 60 s: ${JSON.stringify(counts)}`);
   await page.evaluate(() => window.__mmrl.setPaused(false));

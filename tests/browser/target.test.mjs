@@ -19,7 +19,7 @@ for (const controller of ['baseline', 'rl']) {
     const { page, problems } = await openPage(env, 'speed=6');
     await waitReady(page);
     const hasPolicy = await page.evaluate(() => window.__mmrl.policies.plane);
-    if (controller === 'rl' && !hasPolicy) { t.skip('no trained policy in web/public/policies/plane.onnx'); await page.close(); return; }
+    assert.ok(controller !== 'rl' || hasPolicy, 'the page loaded web/public/policies/plane.onnx');
     await page.evaluate((c) => { window.__mmrl.setController(c); window.__mmrl.setPaused(true); }, controller);
     await page.waitForTimeout(200);
     const root = await page.evaluate(() => window.__mmrl.rootPosition());

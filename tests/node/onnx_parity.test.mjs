@@ -10,16 +10,11 @@ import { root, nativeCli, fixturesDir } from './mmrl_module.mjs';
 
 const TOL = 1e-5;
 
-// The policy: $MMRL_POLICY, the page's default, or the newest run's export.
-function findPolicy() {
-  if (process.env.MMRL_POLICY) return path.resolve(process.env.MMRL_POLICY);
-  const page = path.join(root, 'web/public/policies/plane.onnx');
-  if (fs.existsSync(page)) return page;
-  const runs = path.join(root, 'runs');
-  if (!fs.existsSync(runs)) return null;
-  const found = fs.readdirSync(runs).map((d) => path.join(runs, d, 'policy.onnx')).filter((f) => fs.existsSync(f));
-  found.sort((a, b) => fs.statSync(b).mtimeMs - fs.statSync(a).mtimeMs);
-  return found[0] ?? null;
+// The policies checked: $MMRL_POLICY alone, or the two the page ships (they are in the repository,
+// so a missing one is a failure, not a skip).
+function shippedPolicies() {
+  if (process.env.MMRL_POLICY) return [path.resolve(process.env.MMRL_POLICY)];
+  return ['plane', 'obstacles'].map((task) => path.join(root, `web/public/policies/${task}.onnx`));
 }
 
 function parityFixture(policy) {
@@ -63,9 +58,11 @@ async function checkParity(policy) {
   await session.release();
 }
 
-const policy = findPolicy();
-const skip = !policy ? 'no exported policy yet (web/public/policies/plane.onnx or runs/*/policy.onnx; set MMRL_POLICY)' : false;
-
-test('onnxruntime-web gives the native evaluator\'s actions', { skip }, () => checkParity(policy));
+for (const policy of shippedPolicies()) {
+  test(`onnxruntime-web gives the native evaluator's actions for ${path.relative(root, policy)}`, () => {
+    assert.ok(fs.existsSync(policy), `${policy} is missing`);
+    return checkParity(policy);
+  });
+}
 
 test('onnxruntime-web gives the native evaluator\'s actions for a mixture policy', () => checkParity(mixturePolicy()));

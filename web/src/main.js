@@ -84,6 +84,14 @@ async function start() {
   requestAnimationFrame(tick);
 }
 
+// The panel shows settings changed from code (test hooks, fallbacks) too.
+// The obstacle task's settings are shown only in its mode.
+const obstacleControls = [];
+function refreshPanel() {
+  gui?.controllersRecursive().forEach((c) => c.updateDisplay());
+  obstacleControls.forEach((c) => c.show(world?.mode === 'obstacles'));
+}
+
 function applyMode(mode, initial = false) {
   try { world.setMode(mode); } catch (e) { if (!initial) ui.error('mode', e); world.setMode('plane'); }
   settings.mode = hook.mode = world.mode;
@@ -93,10 +101,11 @@ function applyMode(mode, initial = false) {
   crowdTargets.setCount(world.mode === 'crowd' ? world.agents.length : 0);
   marker.group.visible = world.mode !== 'crowd';
   obstacleView.clear();
+  if (world.mode === 'obstacles') view.frame(9, 0.85); else if (!initial) view.frame(5.9, 0.3);
   // Keep the chosen controller when this task has a policy; otherwise fall back to the baseline.
   try { world.setController(settings.controller); } catch { world.controller = 'baseline'; }
   hook.controller = settings.controller = world.controller;
-  gui?.controllersRecursive().forEach((c) => c.updateDisplay());
+  refreshPanel();
 }
 
 function buildGui() {
@@ -105,14 +114,16 @@ function buildGui() {
   if (world.obstaclesAvailable) modes['moving obstacles'] = 'obstacles';
   gui.add(settings, 'mode', modes).name('mode').onChange((m) => applyMode(m));
   gui.add(settings, 'controller', { 'RL policy': 'rl', 'baseline (spring)': 'baseline' }).name('controller')
-    .onChange((c) => { try { world.setController(c); } catch (e) { ui.notice(e.message); settings.controller = world.controller; gui.controllersRecursive().forEach((x) => x.updateDisplay()); } hook.controller = world.controller; });
+    .onChange((c) => { try { world.setController(c); } catch (e) { ui.notice(e.message); settings.controller = world.controller; refreshPanel(); } hook.controller = world.controller; });
   gui.add(settings, 'speed', 0, 8, 0.05).name('playback speed');
   gui.add(settings, 'overlays').name('trajectory + frame');
   gui.add(settings, 'paused');
   if (world.obstaclesAvailable) {
-    gui.add(settings, 'level', 0, 10, 1).name('obstacle level').onChange((l) => world.setLevel(l));
-    gui.add(settings, 'search').name('look-ahead search').onChange((on) => world.setSearch(on));
+    obstacleControls.push(
+      gui.add(settings, 'level', 0, 10, 1).name('obstacle level').onChange((l) => world.setLevel(l)),
+      gui.add(settings, 'search').name('look-ahead search').onChange((on) => world.setSearch(on)));
   }
+  refreshPanel();
 }
 
 function installInput() {
@@ -209,11 +220,13 @@ Object.assign(hook, {
   joints: () => Array.from(world.agents[0].ch.positions()),
   allJoints: () => world.agents.flatMap((a) => Array.from(a.ch.positions())),
   goalDistance: () => world.agents[0].ch.goalDistance(),
-  setController: (c) => { world.setController(c); settings.controller = hook.controller = c; gui?.controllersRecursive().forEach((x) => x.updateDisplay()); },
+  goal: () => Array.from(world.agents[0].ch.goal()),
+  markerPosition: () => [marker.group.position.x, marker.group.position.z],
+  setController: (c) => { world.setController(c); settings.controller = hook.controller = c; refreshPanel(); },
   setMode: (m) => { if (m === 'obstacles' && !world.obstaclesAvailable) throw new Error('obstacles not available'); applyMode(m); },
-  setSpeed: (s) => { settings.speed = s; },
-  setPaused: (p) => { settings.paused = p; },
-  setLevel: (l) => { settings.level = l; world.setLevel(l); gui?.controllersRecursive().forEach((c) => c.updateDisplay()); },
+  setSpeed: (s) => { settings.speed = s; refreshPanel(); },
+  setPaused: (p) => { settings.paused = p; refreshPanel(); },
+  setLevel: (l) => { settings.level = l; world.setLevel(l); refreshPanel(); },
   simulate: async (seconds, chunk = 1 / 30) => { for (let t = 0; t < seconds - 1e-9; t += chunk) await simulate(Math.min(chunk, seconds - t)); },
   groundToScreen: (x, z) => view.toScreen(x, 0, z),
   obstaclesAvailable: () => world.obstaclesAvailable,
@@ -221,7 +234,7 @@ Object.assign(hook, {
   observationSize: () => world.agents[0].ch.observationSize(),
   stats: () => ({ fps, searchMicros: world.searchMicros, policyMs: world.policyMs, policyRuns: world.policyRuns, ...hook.timings, agents: world.agents.length }),
   counts: () => ({ ...world.counts }),
-  setSearch: (on) => { settings.search = !!on; world.setSearch(on); gui?.controllersRecursive().forEach((c) => c.updateDisplay()); },
+  setSearch: (on) => { settings.search = !!on; world.setSearch(on); refreshPanel(); },
   searchStats: () => ({ on: world.searching(), ...world.searchStats, declined: !!world.agents[0].proposal }),
   loseContext: () => { const ext = view.renderer.getContext().getExtension('WEBGL_lose_context'); ext.loseContext(); return ext; },
 });

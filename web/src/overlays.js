@@ -61,8 +61,9 @@ export function createObstacleView(scene) {
   const group = new THREE.Group();
   scene.add(group);
   const mat = new THREE.MeshStandardMaterial({ color: 0x9aa4ad, roughness: 0.7 });
-  const geo = new THREE.CylinderGeometry(1, 1, 1.4, 32);
-  geo.translate(0, 0.7, 0);
+  // Knee-high (0.6 m): tall enough to read as solid, low enough not to hide the character.
+  const geo = new THREE.CylinderGeometry(1, 1, 0.6, 32);
+  geo.translate(0, 0.3, 0);
   const pool = [];
   return {
     group,

@@ -79,6 +79,17 @@ export function createScene(container) {
     sun.target.position.set(x, 0, z);
   }
 
+  // Put the camera at `distance` and `elevation` (radians above the ground) from the orbit target,
+  // keeping its bearing: the obstacle mode looks from higher up so the discs do not hide the character.
+  const offset = new THREE.Vector3();
+  function frame(distance, elevation) {
+    offset.subVectors(camera.position, controls.target).setY(0);
+    if (offset.lengthSq() < 1e-8) offset.set(-0.57, 0, -0.82);
+    offset.normalize().multiplyScalar(distance * Math.cos(elevation)).setY(distance * Math.sin(elevation));
+    camera.position.copy(controls.target).add(offset);
+    controls.update();
+  }
+
   function resize() {
     const w = container.clientWidth, h = container.clientHeight;
     if (w === 0 || h === 0) return;
@@ -103,5 +114,5 @@ export function createScene(container) {
     return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height, visible: v.z < 1 };
   }
 
-  return { renderer, scene, camera, controls, sun, ground, follow, resize, pickGround, toScreen };
+  return { renderer, scene, camera, controls, sun, ground, follow, frame, resize, pickGround, toScreen };
 }

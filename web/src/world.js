@@ -45,6 +45,7 @@ export class World {
     const n = mode === 'crowd' ? this.crowdSize : 1;
     for (let i = 0; i < n; i++) {
       const ch = new this.M.Character(this.db, this.index, this._envOf(mode), this.seed + i);
+      if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next reset
       ch.reset(this.seed + i);
       const agent = { ch, action: new Float32Array(12), traj: new Float32Array(12), target: [0, 0], frame: 0, rejected: false };
       this.agents.push(agent);
@@ -56,7 +57,7 @@ export class World {
         this.setTarget(r[0] + 0.5, r[2] + 4);
       }
     }
-    if (mode === 'obstacles') this.applyLevel();
+    if (mode === 'obstacles') this._readGoal(this.agents[0]);
     this.nextStep = this.simTime;  // act at once: the new characters have no query yet
   }
 
@@ -69,8 +70,21 @@ export class World {
   setSearch(on) { this.search.on = !!on; }
   searching() { return this.search.on && this.mode === 'obstacles' && !!this.policy(); }
 
-  setLevel(level) { this.level = level; this.applyLevel(); }
-  applyLevel() { for (const a of this.agents) if (a.ch.setLevel) a.ch.setLevel(this.level); }
+  // A new level starts a new episode at once (the env applies a level from its next reset), so what
+  // the panel says is what is on screen.
+  setLevel(level) {
+    if (this.mode === 'obstacles') this.agents[0].ch.setLevel(level);  // throws outside 0..10: level kept
+    this.level = level;
+    if (this.mode === 'obstacles') this._newEpisode(this.agents[0]);
+  }
+  _newEpisode(a) {
+    this.episode++;
+    a.ch.reset(this.seed + 1000 + this.episode);
+    this._readGoal(a);
+    this.nextStep = this.simTime;
+  }
+  // The obstacle env draws its own goal at every reset: the marker follows it.
+  _readGoal(a) { const g = xyz(a.ch.goal()); a.target = [g[0], g[2]]; }
 
   setTarget(x, z) {
     if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('target must be finite');
@@ -139,11 +153,7 @@ export class World {
       if (s.collision || s.success || s.timeout) {
         const ev = s.collision ? 'collision' : s.success ? 'success' : 'timeout';
         this.events.push(ev); this.counts[ev]++;
-        this.episode++;
-        a.ch.reset(this.seed + 1000 + this.episode);
-        this.applyLevel();
-        const g = a.ch.goal ? xyz(a.ch.goal()) : null;
-        if (g) a.target = [g[0], g[2]];
+        this._newEpisode(a);
       }
     } else if (this.mode === 'crowd') {
       if (a.ch.goalDistance() < 0.5) this._retargetCrowd(a, 10);
