@@ -8,12 +8,10 @@
 
 #include "shared/db/features.h"
 #include "shared/env/action_codec.h"
-#include "shared/env/rng.h"
+#include "shared/env/goal_task.h"
 
 namespace mmrl {
 namespace {
-
-constexpr float kPi = 3.14159265358979f;
 
 Vec2 ground(const Vec3& v) { return Vec2(v.x(), v.z()); }
 
@@ -96,9 +94,7 @@ ObstacleEnv::ObstacleEnv(const Database& db, const SearchIndex& index, ObstacleE
   if (db.feature_min.size() != static_cast<size_t>(feature::kDims))
     throw std::invalid_argument("ObstacleEnv: the database has no feature_min/max (needed to clamp actions)");
   config_.matcher = matcher_.config();
-  for (int f = 0; f < db.frames; ++f)
-    if (f < static_cast<int>(db.searchable.size()) && db.searchable[f]) start_frames_.push_back(f);
-  if (start_frames_.empty()) throw std::invalid_argument("ObstacleEnv: the database has no searchable frame");
+  start_frames_ = searchable_start_frames(db, "ObstacleEnv");
   rebuild_hash();
 }
 
@@ -129,15 +125,8 @@ void ObstacleEnv::rebuild_hash() {
 
 void ObstacleEnv::reset(std::mt19937_64& g) {
   const CurriculumLevel lv = curriculum_level(config_.level);
-  const int frame = start_frames_[rng::index(g, static_cast<int>(start_frames_.size()))];
-  const float yaw = rng::uniform(g, -kPi, kPi);
-  matcher_.reset(frame, Vec3::Zero(), yaw);
-  const float h = 0.5f * lv.goal_area;
-  Vec3 goal;
-  do {
-    goal = Vec3(rng::uniform(g, -h, h), 0.0f, rng::uniform(g, -h, h));
-  } while (goal.norm() < config_.goal_min_distance);
-  goal_ = goal;
+  reset_at_origin(matcher_, start_frames_, g);
+  goal_ = sample_goal(lv.goal_area, config_.goal_min_distance, g);
   obstacles_ = spawn_obstacles(config_.field, lv.speed_factor, Vec2::Zero(), ground(goal_), g);
   rebuild_hash();
   t_ = 0;
@@ -154,10 +143,7 @@ void ObstacleEnv::set_scene(std::vector<Obstacle> obstacles, const Vec3& world_g
   rebuild_hash();
 }
 
-Vec2 ObstacleEnv::goal_local() const {
-  const Vec3 l = matcher_.to_local(goal_);
-  return Vec2(l.x(), l.z());
-}
+Vec2 ObstacleEnv::goal_local() const { return goal_in_root_frame(matcher_, goal_); }
 
 bool ObstacleEnv::colliding() const {
   return disc_overlaps_any(obstacles_, ground(matcher_.root_position()), config_.character_radius);
@@ -240,16 +226,10 @@ void ObstacleEnv::end_step(const SearchResult& result, StepInfo& info) {
   const float d = goal_local().norm();
   if (!info.action_invalid)
     info.reward = std::exp(-d) + (config_.hit_reward ? std::exp(-static_cast<float>(info.hits)) : 0.0f);
-  if (info.collision) {
+  if (info.collision)
     info.done = true;
-  } else if (d < config_.success_radius) {
-    info.success = true;
-    info.done = true;
-    if (!info.action_invalid) info.reward += config_.success_bonus;
-  } else if (t_ >= config_.max_steps) {
-    info.timeout = true;
-    info.done = true;
-  }
+  else
+    finish_goal_step(d, t_, config_.success_radius, config_.success_bonus, config_.max_steps, info);
 }
 
 }  // namespace mmrl

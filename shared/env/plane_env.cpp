@@ -6,12 +6,10 @@
 #include <string>
 
 #include "shared/db/features.h"
-#include "shared/env/rng.h"
+#include "shared/env/goal_task.h"
 
 namespace mmrl {
 namespace {
-
-constexpr float kPi = 3.14159265358979f;
 
 const PlaneEnvConfig& checked(const PlaneEnvConfig& c) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("PlaneEnvConfig: " + what); };
@@ -64,28 +62,16 @@ PlaneEnv::PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig 
       matcher_(db, index, env_matcher_config(config_)),
       layout_(plane_layout(config_)) {
   config_.matcher = matcher_.config();
-  for (int f = 0; f < db.frames; ++f)
-    if (f < static_cast<int>(db.searchable.size()) && db.searchable[f]) start_frames_.push_back(f);
-  if (start_frames_.empty()) throw std::invalid_argument("PlaneEnv: the database has no searchable frame");
+  start_frames_ = searchable_start_frames(db, "PlaneEnv");
 }
 
 void PlaneEnv::reset(std::mt19937_64& g) {
-  int frame = start_frames_[rng::index(g, static_cast<int>(start_frames_.size()))];
-  float yaw = rng::uniform(g, -kPi, kPi);
-  matcher_.reset(frame, Vec3::Zero(), yaw);
-  const float h = 0.5f * config_.goal_area;
-  Vec3 goal;
-  do {
-    goal = Vec3(rng::uniform(g, -h, h), 0.0f, rng::uniform(g, -h, h));
-  } while (goal.norm() < config_.goal_min_distance);
-  goal_ = goal;
+  reset_at_origin(matcher_, start_frames_, g);
+  goal_ = sample_goal(config_.goal_area, config_.goal_min_distance, g);
   t_ = 0;
 }
 
-Vec2 PlaneEnv::goal_local() const {
-  Vec3 l = matcher_.to_local(goal_);
-  return Vec2(l.x(), l.z());
-}
+Vec2 PlaneEnv::goal_local() const { return goal_in_root_frame(matcher_, goal_); }
 
 void PlaneEnv::observe(float* obs) const {
   const float* c = matcher_.current_feature();
@@ -107,14 +93,7 @@ void PlaneEnv::end_step(const SearchResult& result, StepInfo& info) {
   // Ground distance only: the goal lies on the plane and the root stays at y = 0.
   const float d = goal_local().norm();
   info.reward = info.action_invalid ? 0.0f : std::exp(-d);
-  if (d < config_.success_radius) {
-    info.success = true;
-    info.done = true;
-    if (!info.action_invalid) info.reward += config_.success_bonus;
-  } else if (t_ >= config_.max_steps) {
-    info.timeout = true;
-    info.done = true;
-  }
+  finish_goal_step(d, t_, config_.success_radius, config_.success_bonus, config_.max_steps, info);
 }
 
 }  // namespace mmrl
