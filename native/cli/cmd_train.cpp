@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using namespace mmrl;
 
 struct TrainArgs {
-  std::string env = "plane", out, config, db, cache = "runs/.cache";
+  std::string env = "plane", out, config, db, cache = "runs/.cache", init;
   int64_t steps = 0;
   uint64_t seed = 1;
   int threads = 2;
@@ -34,6 +34,8 @@ struct TrainArgs {
 };
 
 void run_train(const TrainArgs& a) {
+  if (a.resume && !a.init.empty()) throw std::runtime_error("--init starts a new run from another's policy; it does not go with --resume");
+  if (!a.init.empty() && !fs::exists(a.init)) throw std::runtime_error("--init: no checkpoint at " + a.init);
   fs::create_directories(a.out);
   const std::string checkpoint = a.out + "/checkpoint.pt";
   ppo::PpoConfig c;
@@ -68,10 +70,17 @@ void run_train(const TrainArgs& a) {
     if (before.database_id != db.id) throw std::runtime_error("--resume: the database differs from the run's");
     info.command_line = before.command_line + " ; " + info.command_line;
   }
+  if (!a.init.empty()) {
+    // The policy to start from must have been trained on this database (its run.json says which).
+    const fs::path init_run = fs::path(a.init).parent_path() / "run.json";
+    if (fs::exists(init_run) && ppo::read_run_info(init_run.parent_path().string()).database_id != db.id)
+      throw std::runtime_error("--init: " + a.init + " was trained on another database");
+  }
   ppo::write_run_info(a.out, info);
 
   ppo::Trainer trainer(c, ppo::make_task_batch(c.env, db, index, c.num_envs, {c.hit_reward, c.curriculum}));
   if (a.resume) trainer.load_checkpoint(checkpoint);
+  if (!a.init.empty()) trainer.init_from(a.init);
   std::fprintf(stderr, "train %s: %s, obs %d, %d envs x %d steps, %lld steps total, seed %llu, %d threads, db %016llx\n",
                a.out.c_str(), c.env.c_str(), trainer.env().observation_size(), c.num_envs, c.rollout_steps,
                static_cast<long long>(c.total_steps), static_cast<unsigned long long>(c.seed), c.threads,
@@ -118,6 +127,8 @@ mmrl::cli::Registrar reg("train", [](CLI::App& app) {
   cmd->add_option("--out", a->out, "run directory, e.g. runs/NAME")->required();
   cmd->add_option("--config", a->config, "JSON config (default: built-in = configs/plane.json)")->check(CLI::ExistingFile);
   cmd->add_flag("--resume", a->resume, "continue from OUT/checkpoint.pt");
+  cmd->add_option("--init", a->init,
+                  "fine-tune: start from this checkpoint's policy, normalizer and level (a new run: fresh optimizer and schedules)");
   a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);

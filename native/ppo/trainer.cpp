@@ -636,6 +636,32 @@ void Trainer::load_checkpoint(const std::string& path) {
   }
 }
 
+void Trainer::init_from(const std::string& path) {
+  Impl& m = *impl_;
+  const PpoConfig saved = checkpoint_config(path);
+  if (saved.hidden != m.cfg.hidden || saved.mixture != m.cfg.mixture || saved.activation != m.cfg.activation)
+    throw std::runtime_error("--init " + path + ": its network (hidden " + std::to_string(saved.hidden) + ", mixture " +
+                             std::to_string(saved.mixture) + ", " + saved.activation + ") differs from this config's");
+  try {
+    torch::serialize::InputArchive archive, model;
+    archive.load_from(path);
+    RunningNorm norm(m.d);
+    norm.clip = m.cfg.obs_clip;
+    norm.mean = tensor_doubles(read(archive, "obs_mean"));
+    norm.var = tensor_doubles(read(archive, "obs_var"));
+    norm.count = tensor_doubles(read(archive, "obs_count")).at(0);
+    if (norm.dims() != m.d) throw std::runtime_error("--init " + path + ": observation size differs");
+    archive.read("model", model);
+    m.agent->load(model);
+    m.norm = norm;
+    m.env->set_level(static_cast<int>(read(archive, "level").item<int64_t>()));
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("checkpoint " + path + " is unreadable: " + e.what_without_backtrace());
+  }
+  // The loaded log-std is the other run's; a scheduled std (final_std) takes over at the next iteration.
+  if (m.cfg.final_std > 0) m.agent->log_std.requires_grad_(false);
+}
+
 const PpoConfig& Trainer::config() const { return impl_->cfg; }
 int Trainer::iteration() const { return impl_->iteration; }
 int64_t Trainer::global_step() const { return impl_->global_step; }

@@ -47,6 +47,9 @@ class Trainer {
   void save_checkpoint(const std::string& path) const;
   void load_checkpoint(const std::string& path);      // config must match (except total_steps)
   static PpoConfig checkpoint_config(const std::string& path);
+  // Fine-tuning: starts from another run's policy (weights, observation normalizer, curriculum level);
+  // optimizer, schedules and rng start fresh under this run's config. Same network shape needed.
+  void init_from(const std::string& path);
 
   const PpoConfig& config() const;
   int iteration() const;

@@ -125,6 +125,39 @@ TEST_CASE("resume from a checkpoint continues exactly", "[ppo][checkpoint]") {
   std::remove(path.c_str());
 }
 
+TEST_CASE("init_from starts a new run from another run's policy", "[ppo][checkpoint]") {
+  ppo::PpoConfig c = toy_config();
+  c.total_steps = 16 * 40 * 3;
+  const std::string path = "ppo_init_test_checkpoint.pt";
+  ppo::Trainer source(c, std::make_unique<test::ToyGoalEnv>(c.num_envs));
+  for (int i = 0; i < 3; ++i) source.iterate();
+  source.save_checkpoint(path);
+
+  ppo::PpoConfig fine = c;  // another config: what carries over is the policy, not the run
+  fine.seed = 99;
+  fine.learning_rate = 3e-4f;
+  fine.teacher_labels = 7;
+  ppo::Trainer tuned(fine, std::make_unique<test::ToyGoalEnv>(fine.num_envs));
+  tuned.init_from(path);
+  CHECK(tuned.iteration() == 0);
+  CHECK(tuned.global_step() == 0);
+  CHECK(tuned.flat_parameters() == source.flat_parameters());
+  test::ToyGoalEnv probe(8);
+  std::vector<float> obs(8 * probe.observation_size()), a(8 * 12), b(8 * 12);
+  probe.reset(1, obs.data());
+  source.act_mean(obs.data(), 8, a.data());  // the normalizer came along too
+  tuned.act_mean(obs.data(), 8, b.data());
+  CHECK(a == b);
+  while (!tuned.finished()) tuned.iterate();  // and it trains on from there
+  CHECK(tuned.global_step() == fine.total_steps);
+
+  ppo::PpoConfig wider = c;
+  wider.hidden = 64;
+  ppo::Trainer other(wider, std::make_unique<test::ToyGoalEnv>(wider.num_envs));
+  CHECK_THROWS_WITH(other.init_from(path), Catch::Contains("differs from this config's"));
+  std::remove(path.c_str());
+}
+
 TEST_CASE("a corrupt checkpoint is refused", "[ppo][checkpoint]") {
   const std::string path = "ppo_corrupt_checkpoint.pt";
   { std::ofstream(path) << "not a checkpoint"; }
