@@ -67,7 +67,7 @@ test('obstacle mode: the run-time search plays a sample only when the action wou
   assert.ok(on.steps >= 90, `${on.steps} searched steps in 20 s`);  // one per 0.2 s step
   assert.ok(on.sampled > 0 && on.sampled < on.steps, `a sample in ${on.sampled} of ${on.steps} steps`);
   assert.ok(Number.isFinite(on.ms) && on.ms > 0);
-  t.diagnostic(`search: a sample in ${on.sampled} of ${on.steps} steps, look-ahead ${on.ms.toFixed(2)} ms per step (running mean)`);
+  t.diagnostic(`search: a sample in ${on.sampled} of ${on.steps} steps, look-ahead ${(on.totalMs / on.steps).toFixed(2)} ms per step on average, ${on.worstMs.toFixed(1)} ms at worst`);
   await page.evaluate(() => { window.__mmrl.setSearch(false); });
   await page.evaluate(() => window.__mmrl.simulate(5));
   const off = await page.evaluate(() => window.__mmrl.searchStats());

@@ -20,9 +20,10 @@ export class World {
     this.searchMicros = 0; this.policyMs = 0; this.policyRuns = 0; this.episode = 0;
     // Obstacle task, RL policy: the run-time search among the policy's own proposals
     // (shared/env/proposal_search.h): its action while a 2 s look-ahead survives it, else the best of
-    // `proposals - 1` samples around it. 41 at std 0.45 is what docs/OBSTACLES.md measured.
-    this.search = { on: true, proposals: 41, std: 0.45 };
-    this.searchStats = { steps: 0, sampled: 0, ms: 0 };
+    // `proposals - 1` samples around it. 21 (not the eval's 41) keeps a step that needs the samples
+    // inside one 60 fps frame; docs/OBSTACLES.md has both figures (0.925-0.945 vs 0.930-0.965).
+    this.search = { on: true, proposals: 21, std: 0.45 };
+    this.searchStats = { steps: 0, sampled: 0, ms: 0, totalMs: 0, worstMs: 0 };  // ms: running mean (HUD)
     this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
     this.counts = { collision: 0, success: 0, timeout: 0 };
     this.obstaclesAvailable = this._probe('obstacles');
@@ -134,7 +135,9 @@ export class World {
         const s = a.ch.searchProposals(a.action, this.search.proposals, this.search.std);
         const st = this.searchStats;
         st.steps++; st.sampled += s.proposal > 0 ? 1 : 0;
-        st.ms += (s.micros / 1000 - st.ms) * (st.steps > 1 ? 0.1 : 1);
+        const ms = s.micros / 1000;
+        st.ms += (ms - st.ms) * (st.steps > 1 ? 0.1 : 1);
+        st.totalMs += ms; st.worstMs = Math.max(st.worstMs, ms);
         if (s.proposal > 0) { a.proposal = Float32Array.from(a.ch.trajectoryWorld(a.action)); a.action = Float32Array.from(s.action); }
       }
       const r = a.ch.act(a.action);
