@@ -72,8 +72,8 @@ void run_train(const TrainArgs& a) {
   }
   if (!a.init.empty()) {
     // The policy to start from must have been trained on this database (its run.json says which).
-    const fs::path init_run = fs::path(a.init).parent_path() / "run.json";
-    if (fs::exists(init_run) && ppo::read_run_info(init_run.parent_path().string()).database_id != db.id)
+    const fs::path init_dir = fs::path(a.init).parent_path();
+    if (fs::exists(init_dir / "run.json") && ppo::read_run_info(init_dir.string()).database_id != db.id)
       throw std::runtime_error("--init: " + a.init + " was trained on another database");
   }
   ppo::write_run_info(a.out, info);

@@ -46,6 +46,16 @@ std::vector<double> tensor_doubles(const torch::Tensor& t) {
   const torch::Tensor c = t.contiguous().to(torch::kFloat64);
   return std::vector<double>(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
 }
+// The observation normalizer a checkpoint saved, into `norm` (its clip kept); `norm` is left as it
+// was if the saved one has another size.
+void read_norm(torch::serialize::InputArchive& archive, RunningNorm& norm, const std::string& path) {
+  RunningNorm saved = norm;
+  saved.mean = tensor_doubles(read(archive, "obs_mean"));
+  saved.var = tensor_doubles(read(archive, "obs_var"));
+  saved.count = tensor_doubles(read(archive, "obs_count")).at(0);
+  if (saved.dims() != norm.dims()) throw std::runtime_error("checkpoint " + path + ": observation size differs");
+  norm = saved;
+}
 
 }  // namespace
 
@@ -603,13 +613,7 @@ void Trainer::load_checkpoint(const std::string& path) {
     m.agent->load(model);
     archive.read("optimizer", optim);
     m.optimizer->load(optim);
-    t = read(archive, "obs_mean");
-    m.norm.mean = tensor_doubles(t);
-    t = read(archive, "obs_var");
-    m.norm.var = tensor_doubles(t);
-    t = read(archive, "obs_count");
-    m.norm.count = tensor_doubles(t).at(0);
-    if (m.norm.dims() != m.d) throw std::runtime_error("checkpoint " + path + ": observation size differs");
+    read_norm(archive, m.norm, path);
     t = read(archive, "rng");
     std::istringstream rng(tensor_bytes(t));
     rng >> m.rng;
@@ -645,21 +649,15 @@ void Trainer::init_from(const std::string& path) {
   try {
     torch::serialize::InputArchive archive, model;
     archive.load_from(path);
-    RunningNorm norm(m.d);
-    norm.clip = m.cfg.obs_clip;
-    norm.mean = tensor_doubles(read(archive, "obs_mean"));
-    norm.var = tensor_doubles(read(archive, "obs_var"));
-    norm.count = tensor_doubles(read(archive, "obs_count")).at(0);
-    if (norm.dims() != m.d) throw std::runtime_error("--init " + path + ": observation size differs");
+    read_norm(archive, m.norm, path);
+    // Loading copies values only (Tensor::set_): a scheduled log-std stays unlearned, and final_std
+    // overwrites the other run's value at the next iteration.
     archive.read("model", model);
     m.agent->load(model);
-    m.norm = norm;
     m.env->set_level(static_cast<int>(read(archive, "level").item<int64_t>()));
   } catch (const c10::Error& e) {
     throw std::runtime_error("checkpoint " + path + " is unreadable: " + e.what_without_backtrace());
   }
-  // The loaded log-std is the other run's; a scheduled std (final_std) takes over at the next iteration.
-  if (m.cfg.final_std > 0) m.agent->log_std.requires_grad_(false);
 }
 
 const PpoConfig& Trainer::config() const { return impl_->cfg; }

@@ -137,6 +137,7 @@ TEST_CASE("init_from starts a new run from another run's policy", "[ppo][checkpo
   fine.seed = 99;
   fine.learning_rate = 3e-4f;
   fine.teacher_labels = 7;
+  fine.final_std = 0.05f;  // a scheduled std must stay unlearned after the other run's weights are loaded
   ppo::Trainer tuned(fine, std::make_unique<test::ToyGoalEnv>(fine.num_envs));
   tuned.init_from(path);
   CHECK(tuned.iteration() == 0);
@@ -148,8 +149,12 @@ TEST_CASE("init_from starts a new run from another run's policy", "[ppo][checkpo
   source.act_mean(obs.data(), 8, a.data());  // the normalizer came along too
   tuned.act_mean(obs.data(), 8, b.data());
   CHECK(a == b);
-  while (!tuned.finished()) tuned.iterate();  // and it trains on from there
+  ppo::IterationStats last;
+  while (!tuned.finished()) last = tuned.iterate();  // and it trains on from there
   CHECK(tuned.global_step() == fine.total_steps);
+  const double frac = static_cast<double>(fine.total_steps - 16 * 40) / fine.total_steps;  // at the last iteration's start
+  const double sd = std::exp(static_cast<double>(fine.init_log_std)) * (1.0 - frac) + fine.final_std * frac;
+  CHECK(last.entropy == Approx(12 * (std::log(sd) + 0.5 * std::log(2.0 * M_PI * M_E))).epsilon(1e-5));
 
   ppo::PpoConfig wider = c;
   wider.hidden = 64;

@@ -93,15 +93,16 @@ function refreshPanel() {
 }
 
 function applyMode(mode, initial = false) {
+  const before = world.mode;
   try { world.setMode(mode); } catch (e) { if (!initial) ui.error('mode', e); world.setMode('plane'); }
   settings.mode = hook.mode = world.mode;
-  if (world.mode === 'obstacles') world.setLevel(settings.level);
   characters.setCount(world.agents.length);
   characters.setColors(world.mode === 'crowd' ? characters.crowdColors : [new THREE.Color(0x4f7cc4)]);
   crowdTargets.setCount(world.mode === 'crowd' ? world.agents.length : 0);
   marker.group.visible = world.mode !== 'crowd';
   obstacleView.clear();
-  if (world.mode === 'obstacles') view.frame(9, 0.85); else if (!initial) view.frame(5.9, 0.3);
+  // Only entering or leaving the obstacle mode moves the camera; the user's orbit is kept otherwise.
+  if (world.mode === 'obstacles') view.frame(9, 0.85); else if (before === 'obstacles') view.frame(5.9, 0.3);
   // Keep the chosen controller when this task has a policy; otherwise fall back to the baseline.
   try { world.setController(settings.controller); } catch { world.controller = 'baseline'; }
   hook.controller = settings.controller = world.controller;
