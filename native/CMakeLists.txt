@@ -27,3 +27,9 @@ file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(mmrl ${cli_srcs})
 target_link_libraries(mmrl PRIVATE mmrl_core mmrl_tasks mmrl_ppo mmrl_eval mmrl_onnx CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(mmrl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})  # build/native/mmrl
+
+# Distributed training (native/ppo/distributed.cpp): libtorch's c10d with Gloo. Debian's libtorch
+# has ProcessGroupGloo and TCPStore built in; its headers need gloo's (libgloo-dev) and USE_C10D_GLOO.
+find_library(MMRL_GLOO_LIBRARY gloo REQUIRED)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ppo/distributed.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)
+target_link_libraries(mmrl_ppo PUBLIC ${MMRL_GLOO_LIBRARY})

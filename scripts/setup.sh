@@ -8,6 +8,7 @@ APT_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev catch2 libcli11-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp  # OpenBLAS: libtorch's small-MLP updates are ~6x faster than with reference BLAS
+  libgloo-dev                       # libtorch's c10d ProcessGroupGloo (distributed training) includes gloo's headers
   libonnx-dev
   emscripten node-acorn             # Debian's emscripten finds acorn only through NODE_PATH=/usr/share/nodejs
   chromium                          # browser tests (playwright-core drives it; never downloads a browser)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "native/cli/commands.h"
+#include "native/cli/train_ranks.h"
 #include "native/eval/onnx_controller.h"
 #include "native/onnx/onnx_export.h"
 #include "native/eval/eval_report.h"
@@ -30,10 +31,12 @@ struct TrainArgs {
   bool resume = false, quiet = false;
   bool no_hit_reward = false, no_curriculum = false;  // obstacle ablations
   std::vector<std::string> sets;
+  cli::DistArgs dist;
   CLI::Option *steps_opt = nullptr, *seed_opt = nullptr, *threads_opt = nullptr, *env_opt = nullptr;
 };
 
-void run_train(const TrainArgs& a) {
+void run_train(const TrainArgs& a, cli::RankJob& job) {
+  if (job.rank() > 0) return cli::train_worker(job, a.db, a.cache);
   if (a.resume && !a.init.empty()) throw std::runtime_error("--init starts a new run from another's policy; it does not go with --resume");
   if (!a.init.empty() && !fs::exists(a.init)) throw std::runtime_error("--init: no checkpoint at " + a.init);
   fs::create_directories(a.out);
@@ -77,14 +80,19 @@ void run_train(const TrainArgs& a) {
       throw std::runtime_error("--init: " + a.init + " was trained on another database");
   }
   ppo::write_run_info(a.out, info);
+  cli::share_run(job, c, db_file, db.id);
 
-  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs, {c.hit_reward, c.curriculum}));
+  const int envs = job.comm() ? ppo::rank_envs(c, job.world_size()) : c.num_envs;
+  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, envs, {c.hit_reward, c.curriculum}), job.comm());
   if (a.resume) trainer.load_checkpoint(checkpoint);
   if (!a.init.empty()) trainer.init_from(a.init);
+  trainer.synchronize();  // the other ranks take rank 0's state (no-op in one process)
   std::fprintf(stderr, "train %s: %s, obs %d, %d envs x %d steps, %lld steps total, seed %llu, %d threads, db %016llx\n",
                a.out.c_str(), c.env.c_str(), trainer.env().observation_size(), c.num_envs, c.rollout_steps,
                static_cast<long long>(c.total_steps), static_cast<unsigned long long>(c.seed), c.threads,
                static_cast<unsigned long long>(db.id));
+  if (job.comm())
+    std::fprintf(stderr, "  %d ranks x %d envs (master port %d)\n", job.world_size(), envs, job.comm()->port());
 
   ppo::RunLog log(a.out, a.resume ? trainer.iteration() : -1);
   ppo::Progress progress(c.total_steps, trainer.global_step());
@@ -97,6 +105,7 @@ void run_train(const TrainArgs& a) {
     if (!a.quiet) progress.update(last);
     if (c.checkpoint_every > 0 && last.iteration % c.checkpoint_every == 0) trainer.save_checkpoint(checkpoint);
   }
+  job.finish();  // the other ranks are done: rank 0 alone exports and evaluates
   trainer.save_checkpoint(checkpoint);
   progress.finish(last);
 
@@ -137,7 +146,8 @@ mmrl::cli::Registrar reg("train", [](CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_flag("--no-hit-reward", a->no_hit_reward, "obstacles: reward exp(-|g|) only (ablation)");
   cmd->add_flag("--no-curriculum", a->no_curriculum, "obstacles: train at level 10 from the start (ablation)");
-  cmd->callback([a] { run_train(*a); });
+  cli::add_dist_options(cmd, a->dist);
+  cmd->callback([a] { cli::run_job(a->dist, "train", [&](cli::RankJob& job) { run_train(*a, job); }); });
 });
 
 }  // namespace

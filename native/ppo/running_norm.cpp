@@ -6,10 +6,9 @@
 
 namespace mmrl::ppo {
 
-void RunningNorm::update(const float* x, int rows) {
-  if (rows <= 0) return;
-  const int d = dims();
-  std::vector<double> batch_mean(d, 0.0), batch_var(d, 0.0);
+void RunningNorm::moments(const float* x, int rows, int d, double* batch_mean, double* batch_var) {
+  std::fill(batch_mean, batch_mean + d, 0.0);
+  std::fill(batch_var, batch_var + d, 0.0);
   for (int r = 0; r < rows; ++r)
     for (int j = 0; j < d; ++j) batch_mean[j] += x[r * d + j];
   for (int j = 0; j < d; ++j) batch_mean[j] /= rows;
@@ -19,8 +18,11 @@ void RunningNorm::update(const float* x, int rows) {
       batch_var[j] += e * e;
     }
   for (int j = 0; j < d; ++j) batch_var[j] /= rows;  // population variance, as numpy's var
+}
 
+void RunningNorm::merge(const double* batch_mean, const double* batch_var, double rows) {
   // Chan et al. merge of (mean, var, count) with the batch's.
+  const int d = dims();
   const double total = count + rows;
   for (int j = 0; j < d; ++j) {
     const double delta = batch_mean[j] - mean[j];
@@ -29,6 +31,14 @@ void RunningNorm::update(const float* x, int rows) {
     var[j] = m2 / total;
   }
   count = total;
+}
+
+void RunningNorm::update(const float* x, int rows) {
+  if (rows <= 0) return;
+  const int d = dims();
+  std::vector<double> batch_mean(d), batch_var(d);
+  moments(x, rows, d, batch_mean.data(), batch_var.data());
+  merge(batch_mean.data(), batch_var.data(), rows);
 }
 
 void RunningNorm::normalize(const float* in, float* out, int rows) const {

@@ -3,12 +3,23 @@
 // envs from a seed derived from (seed, iteration), collects rollout_steps x num_envs steps
 // with the Gaussian policy, computes GAE, and runs minibatch epochs of the clipped objective.
 // libtorch stays inside trainer.cpp (pimpl).
+//
+// Across ranks (a Communicator of world size W > 1) the run is the same algorithm on the same
+// num_envs: rank r steps envs [r*num_envs/W, (r+1)*num_envs/W) of the one-process run, seeded as
+// those envs would be; every rank draws the whole batch's action noise and shuffles (one rng, the
+// same everywhere) and keeps its share; the normalizer merges every rank's step batch; a
+// minibatch is the one-process minibatch, its advantages normalized over all of it (advantages are
+// gathered once per update), each rank taking the gradient of its rows' share of the mean loss
+// and the shares summed (one all-reduce) before every optimizer step; episode counts (hence the
+// curriculum's level) are summed. So every rank holds the same weights, normalizer, rng and level,
+// and a run matches the one-process run up to float rounding (sums in another order).
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include "native/onnx/policy_weights.h"
 #include "native/tasks/batch_env.h"
+#include "native/ppo/distributed.h"
 #include "native/ppo/ppo_config.h"
 #include "native/ppo/running_norm.h"
 
@@ -33,13 +44,18 @@ struct IterationStats {
 
 class Trainer {
  public:
-  Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env);
+  // With a communicator of world size W > 1, env holds this rank's num_envs / W envs.
+  Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env, std::shared_ptr<Communicator> comm = nullptr);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
 
   bool finished() const;         // reached total_steps
-  IterationStats iterate();      // one rollout + update
+  IterationStats iterate();      // one rollout + update (its statistics cover every rank's envs)
+  // Across ranks: every rank takes rank 0's state (weights, optimizer, normalizer, rng, counters,
+  // level), e.g. after rank 0 alone loaded a checkpoint. Collective; the first iterate() calls it
+  // when it was not called before. No-op in one process.
+  void synchronize();
 
   // Deterministic policy: action mean for raw observations (normalized with the current stats).
   void act_mean(const float* obs, int n, float* actions) const;
@@ -69,5 +85,8 @@ class Trainer {
 
 // Seed of iteration k's episodes (splitmix of seed and k).
 uint64_t iteration_seed(uint64_t seed, int iteration);
+
+// Envs each of world_size ranks steps: num_envs / world_size (throws unless it divides).
+int rank_envs(const PpoConfig& config, int world_size);
 
 }  // namespace mmrl::ppo
