@@ -89,13 +89,13 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
   cmd->add_option("--controller", a->controller, "built-in controller: baseline, or planner (obstacles; looks ahead in a copy of the env)");
   cmd->add_option("--planner-horizon", a->planner.horizon, "planner: steps simulated per candidate")
-      ->capture_default_str();
+      ->capture_default_str()->group("Experiment tools");
   cmd->add_option("--planner-headings", a->planner.heading_offsets_deg, "planner: heading offsets from the goal bearing, degrees")
-      ->delimiter(',');
-  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',');
-  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)");
-  cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
-  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
+      ->delimiter(',')->group("Experiment tools");
+  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',')->group("Experiment tools");
+  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)")->group("Experiment tools");
+  cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still")->group("Experiment tools");
+  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)")->group("Experiment tools");
   cmd->add_option("--proposals", a->proposals,
                   "obstacles: search at run time among the action and K-1 samples around it: the action is played "
                   "if it survives a look-ahead of --planner-horizon steps, else the best-scoring sample "
@@ -105,8 +105,8 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
   cmd->add_option("--action-noise", a->action_noise,
                   "add Gaussian noise to every action: std in units of each dim's half range (the policy's unit space)")
-      ->capture_default_str();
-  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str();
+      ->capture_default_str()->group("Experiment tools");
+  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str()->group("Experiment tools");
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str();
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
