@@ -25,6 +25,13 @@ if(MMRL_BUILD_NATIVE)
   find_package(ONNX REQUIRED)
   mmrl_add_tests(ppo DEPS mmrl_ppo mmrl_eval mmrl_onnx mmrl_core)
   mmrl_add_tests(eval DEPS mmrl_eval mmrl_ppo mmrl_core)
+  # Training over ranks on 127.0.0.1; the fault tests run ranks as processes of mmrl_toy_rank.
+  mmrl_add_tests(dist DEPS mmrl_ppo mmrl_core)
+  add_executable(mmrl_toy_rank dist/toy_rank_main.cpp)
+  target_link_libraries(mmrl_toy_rank PRIVATE mmrl_ppo)
+  target_include_directories(mmrl_toy_rank PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(mmrl_dist_tests mmrl_toy_rank)
+  target_compile_definitions(mmrl_dist_tests PRIVATE MMRL_TOY_RANK="$<TARGET_FILE:mmrl_toy_rank>")
 endif()
 
 # Public BVH files from Debian packages (scripts/setup.sh installs assimp-testmodels); skipped without them.
