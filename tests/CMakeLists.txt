@@ -32,9 +32,9 @@ if(MMRL_BUILD_NATIVE)
   target_include_directories(mmrl_toy_rank PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(mmrl_dist_tests mmrl_toy_rank)
   target_compile_definitions(mmrl_dist_tests PRIVATE MMRL_TOY_RANK="$<TARGET_FILE:mmrl_toy_rank>")
-  add_test(NAME "mmrl train --nproc 2: same run twice, resume, a killed rank named"
+  add_test(NAME "mmrl train --nproc 2: same run twice, resume, a killed rank named; bench dist"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/train_cli_ranks.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/train_cli_ranks)
-  set_tests_properties("mmrl train --nproc 2: same run twice, resume, a killed rank named" PROPERTIES TIMEOUT 300)
+  set_tests_properties("mmrl train --nproc 2: same run twice, resume, a killed rank named; bench dist" PROPERTIES TIMEOUT 300)
 endif()
 
 # Public BVH files from Debian packages (scripts/setup.sh installs assimp-testmodels); skipped without them.
