@@ -35,6 +35,9 @@ if(MMRL_BUILD_NATIVE)
   add_test(NAME "mmrl train --nproc 2: same run twice, resume, a killed rank named; bench dist"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/train_cli_ranks.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/train_cli_ranks)
   set_tests_properties("mmrl train --nproc 2: same run twice, resume, a killed rank named; bench dist" PROPERTIES TIMEOUT 300)
+  add_test(NAME "bench train --seeds and experiment ablation over 2 ranks give one process's runs"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/spread_runs_cli.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/spread_runs_cli)
+  set_tests_properties("bench train --seeds and experiment ablation over 2 ranks give one process's runs" PROPERTIES TIMEOUT 300)
 endif()
 
 # Public BVH files from Debian packages (scripts/setup.sh installs assimp-testmodels); skipped without them.

@@ -15,9 +15,9 @@
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
 #include "native/cli/rank_job.h"
+#include "native/cli/rank_runs.h"
 #include "native/eval/evaluate.h"
 #include "native/ppo/trainer.h"
-#include "native/tasks/run_database.h"
 #include "native/tasks/task_env.h"
 
 namespace {
@@ -121,19 +121,8 @@ void run_bench(const BenchDistArgs& a, cli::RankJob& job) {
   const int W = job.world_size();
   ppo::rank_envs(base, W);  // refuses a split that does not divide
 
-  // Rank 0 builds (or reads) the database first, so the other ranks read the cached one.
-  const Database db = job.rank() == 0 ? tasks::run_database(a.db, a.cache) : Database();
-  if (comm) comm->barrier("bench-dist/db");
-  const Database other = job.rank() == 0 ? Database() : tasks::run_database(a.db, a.cache);
-  const Database& mine = job.rank() == 0 ? db : other;
-  if (comm) {
-    std::vector<double> ids(W);
-    const double id = static_cast<double>(mine.id % (1ull << 52));
-    comm->all_gather(&id, 1, ids.data());
-    for (int r = 0; r < W; ++r)
-      if (ids[r] != ids[0]) throw std::runtime_error("rank " + std::to_string(r) + " loaded another database than rank 0");
-  }
-  const SearchIndex index(mine);
+  const Database db = cli::rank_database(job, a.db, a.cache);
+  const SearchIndex index(db);
   const bool lead = job.rank() == 0;
   if (lead)
     std::printf("config: %s, %d envs (%d ranks x %d) x %d steps, hidden %d, %d thread(s) a rank, eval %d episodes every %d it\n",
@@ -146,7 +135,7 @@ void run_bench(const BenchDistArgs& a, cli::RankJob& job) {
   for (int k = 0; k < a.seeds; ++k) {
     ppo::PpoConfig c = base;
     c.seed = base.seed + k;
-    const SeedRun r = run_seed(c, mine, index, job, a.eval_every);
+    const SeedRun r = run_seed(c, db, index, job, a.eval_every);
     rates.push_back(r.steps / r.seconds);
     for (double SeedRun::*f : {&SeedRun::payload, &SeedRun::wchar, &SeedRun::calls, &SeedRun::comm_seconds,
                                &SeedRun::seconds, &SeedRun::rollout, &SeedRun::update})

@@ -10,9 +10,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "shared/anim/rng.h"
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
+#include "native/cli/rank_runs.h"
 #include "native/eval/evaluate.h"
 #include "native/tasks/run_database.h"
 #include "native/tasks/task_env.h"
@@ -29,6 +32,7 @@ struct BenchArgs {
   std::string config, db, cache = "runs/.cache";
   std::vector<std::string> sets;
   CLI::Option* threads_opt = nullptr;
+  cli::DistArgs dist;  // the seeds' runs spread over the job's ranks
 };
 
 double median(std::vector<double> v) {
@@ -55,62 +59,82 @@ double env_only_steps_per_second(tasks::BatchEnv& batch, int steps) {
   return static_cast<double>(steps) * n / sec;
 }
 
-void run_bench(const BenchArgs& a) {
+// One seed's run to the first iteration that solves all fixed episodes (or the budget).
+nlohmann::json run_seed(const ppo::PpoConfig& c, const Database& db, const SearchIndex& index, const BenchArgs& a) {
+  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs));
+  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes);
+  const eval::Controller mean_policy = [&](tasks::BatchEnv&, const float* obs, int n, float* act) {
+    trainer.act_mean(obs, n, act);
+  };
+  double eval_seconds = 0, best = 0;
+  int64_t hit_steps = -1;
+  double hit_seconds = 0;
+  ppo::IterationStats s;
+  while (!trainer.finished()) {
+    s = trainer.iterate();
+    if (s.iteration % a.eval_every != 0 && !trainer.finished()) continue;
+    const eval::EvalResult r = eval::evaluate(*eval_env, mean_policy, c.eval_seed, eval_env->step_seconds());
+    eval_seconds += r.seconds;
+    best = std::max(best, r.success_ratio);
+    std::printf("  seed %llu  it %3d  %7lld steps  %6.2f s  train success %.2f  eval success %.2f  return %.2f\n",
+                static_cast<unsigned long long>(c.seed), s.iteration, static_cast<long long>(s.steps), s.wall_seconds,
+                s.success_ratio, r.success_ratio, r.mean_return);
+    std::fflush(stdout);
+    if (r.successes == r.episodes && hit_steps < 0) {
+      hit_steps = s.steps;
+      hit_seconds = s.wall_seconds;
+      if (!a.full) break;
+    }
+  }
+  if (hit_steps >= 0)
+    std::printf("seed %llu: 100%% at %lld steps, %.2f s training (eval %.2f s apart)\n",
+                static_cast<unsigned long long>(c.seed), static_cast<long long>(hit_steps), hit_seconds, eval_seconds);
+  else
+    std::printf("seed %llu: not solved within %lld steps (best eval success %.2f, %.2f s training)\n",
+                static_cast<unsigned long long>(c.seed), static_cast<long long>(s.steps), best, s.wall_seconds);
+  std::fflush(stdout);
+  return {{"hit_steps", hit_steps}, {"hit_seconds", hit_seconds}};
+}
+
+void run_bench(const BenchArgs& a, cli::RankJob& job) {
   ppo::PpoConfig base;
   if (!a.config.empty()) base = ppo::load_config(a.config);
   if (a.steps > 0) base.total_steps = a.steps;
   if (a.threads_opt->count()) base.threads = a.threads;
   for (const auto& s : a.sets) ppo::apply_override(base, s);
   if (a.seeds <= 0 || a.eval_every <= 0) throw std::runtime_error("bench train: --seeds and --eval-every must be > 0");
+  const bool lead = job.rank() == 0;
 
   const auto t_db = std::chrono::steady_clock::now();
-  const Database db = tasks::run_database(a.db, a.cache);
+  const Database db = cli::rank_database(job, a.db, a.cache);
   const SearchIndex index(db);
-  std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
-  std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it\n",
-              base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
-              static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every);
+  if (lead) {
+    std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
+    std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it"
+                "%s\n",
+                base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
+                static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every,
+                job.world_size() > 1 ? (", seeds spread over " + std::to_string(job.world_size()) + " ranks").c_str() : "");
+    std::fflush(stdout);
+  }
 
-  std::vector<double> solved_steps, solved_seconds;
-  int unsolved = 0;
-  for (int k = 0; k < a.seeds; ++k) {
+  const std::vector<std::string> results = cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
     ppo::PpoConfig c = base;
     c.seed = base.seed + k;
-    ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs));
-    auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes);
-    const eval::Controller mean_policy = [&](tasks::BatchEnv&, const float* obs, int n, float* act) {
-      trainer.act_mean(obs, n, act);
-    };
-    double eval_seconds = 0, best = 0;
-    int64_t hit_steps = -1;
-    double hit_seconds = 0;
-    ppo::IterationStats s;
-    while (!trainer.finished()) {
-      s = trainer.iterate();
-      if (s.iteration % a.eval_every != 0 && !trainer.finished()) continue;
-      const eval::EvalResult r = eval::evaluate(*eval_env, mean_policy, c.eval_seed, eval_env->step_seconds());
-      eval_seconds += r.seconds;
-      best = std::max(best, r.success_ratio);
-      std::printf("  seed %llu  it %3d  %7lld steps  %6.2f s  train success %.2f  eval success %.2f  return %.2f\n",
-                  static_cast<unsigned long long>(c.seed), s.iteration, static_cast<long long>(s.steps), s.wall_seconds,
-                  s.success_ratio, r.success_ratio, r.mean_return);
-      if (r.successes == r.episodes && hit_steps < 0) {
-        hit_steps = s.steps;
-        hit_seconds = s.wall_seconds;
-        if (!a.full) break;
-      }
-    }
-    if (hit_steps >= 0) {
-      solved_steps.push_back(static_cast<double>(hit_steps));
-      solved_seconds.push_back(hit_seconds);
-      std::printf("seed %llu: 100%% at %lld steps, %.2f s training (eval %.2f s apart)\n",
-                  static_cast<unsigned long long>(c.seed), static_cast<long long>(hit_steps), hit_seconds, eval_seconds);
-    } else {
+    return run_seed(c, db, index, a).dump();
+  });
+  if (!lead) return;
+  std::vector<double> solved_steps, solved_seconds;
+  int unsolved = 0;
+  for (const std::string& text : results) {
+    const nlohmann::json r = nlohmann::json::parse(text);
+    if (r.at("hit_steps").get<int64_t>() < 0) {
       ++unsolved;
-      std::printf("seed %llu: not solved within %lld steps (best eval success %.2f, %.2f s training)\n",
-                  static_cast<unsigned long long>(c.seed), static_cast<long long>(s.steps), best, s.wall_seconds);
+      continue;
     }
+    solved_steps.push_back(static_cast<double>(r.at("hit_steps").get<int64_t>()));
+    solved_seconds.push_back(r.at("hit_seconds").get<double>());
   }
   if (!solved_steps.empty())
     std::printf("median over %zu solved seeds: %.0f steps, %.2f s training to 100%%  (%d of %d seeds unsolved)\n",
@@ -140,7 +164,13 @@ mmrl::cli::Registrar reg("bench_train", [](CLI::App& app) {
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
-  cmd->callback([a] { run_bench(*a); });
+  cli::add_dist_options(cmd, a->dist);
+  cmd->callback([a] {
+    cli::run_job(a->dist, "bench-train", [&](cli::RankJob& job) {
+      run_bench(*a, job);
+      job.finish();
+    });
+  });
 });
 
 }  // namespace

@@ -15,7 +15,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "native/cli/commands.h"
+#include "native/cli/rank_runs.h"
 #include "native/onnx/onnx_export.h"
 #include "native/eval/baseline_controller.h"
 #include "native/eval/evaluate.h"
@@ -36,6 +39,7 @@ struct Options {
   int seeds = 1, eval_episodes = 200, threads = 2;
   bool is_short = false, with_teacher = false;
   std::string out = "runs/ablation", config, db, cache = "runs/.cache";
+  cli::DistArgs dist;  // the 3 x seeds runs spread over the job's ranks
 };
 
 struct Variant { const char* name; const char* title; bool hit_reward, curriculum; };
@@ -94,6 +98,38 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
   { std::ofstream(dir + "/eval.json") << "{\"success_ratio\":" << r.eval.success_ratio << ",\"collisions\":"
                                       << r.eval.collisions << ",\"episodes\":" << r.eval.episodes
                                       << ",\"time_mean\":" << r.eval.time_mean << "}\n"; }
+  return r;
+}
+
+// What rank 0 needs of a run another rank trained (its directory stays where it was trained).
+std::string run_to_json(const SeedRun& r) {
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& s : r.curve) curve.push_back({s.steps, s.mean_return, s.success_ratio, s.level});
+  return nlohmann::json{{"curve", curve}, {"level", r.level}, {"wall", r.wall},
+                        {"eval", {r.eval.success_ratio, r.eval.collisions, r.eval.episodes, r.eval.time_mean}}}
+      .dump();
+}
+
+SeedRun run_from_json(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  SeedRun r;
+  int it = 0;
+  for (const auto& c : j.at("curve")) {
+    ppo::IterationStats s;
+    s.iteration = ++it;
+    s.steps = c.at(0).get<int64_t>();
+    s.mean_return = c.at(1).get<double>();
+    s.success_ratio = c.at(2).get<double>();
+    s.level = c.at(3).get<int>();
+    r.curve.push_back(s);
+  }
+  r.level = j.at("level").get<int>();
+  r.wall = j.at("wall").get<double>();
+  const auto& e = j.at("eval");
+  r.eval.success_ratio = e.at(0).get<double>();
+  r.eval.collisions = e.at(1).get<int>();
+  r.eval.episodes = e.at(2).get<int>();
+  r.eval.time_mean = e.at(3).get<double>();
   return r;
 }
 
@@ -160,7 +196,7 @@ std::string over_seeds(const std::vector<SeedRun>& runs, const char* f, Get get)
   return fmt(f, m) + " [" + fmt(f, lo) + ".." + fmt(f, hi) + "]";
 }
 
-void run_ablation(Options o) {
+void run_ablation(Options o, cli::RankJob& job) {
   if (o.is_short) o.steps = std::min<int64_t>(o.steps, 98304);  // 24 iterations of 4096 steps
   if (o.steps <= 0 || o.seeds <= 0 || o.eval_episodes <= 0)
     throw std::invalid_argument("experiment: --steps, --seeds and --eval-episodes must be positive");
@@ -172,24 +208,32 @@ void run_ablation(Options o) {
   // The paper's ablation is about PPO's hit reward and curriculum: the teacher is off unless asked for.
   if (!o.with_teacher) base.teacher.clear();
   const auto t0 = Clock::now();
-  const Database db = tasks::run_database(o.db, o.cache);
+  const Database db = cli::rank_database(job, o.db, o.cache);
   const SearchIndex index(db);
   fs::create_directories(o.out);
-  std::printf("ablation: 3 configurations x %d seed(s) x %lld steps (%d envs x %d steps per iteration), config %s, "
-              "db %d frames, teacher %s; evaluation: %d fixed episodes at level 10 (seed %llu)\n",
-              o.seeds, static_cast<long long>(o.steps), base.num_envs, base.rollout_steps,
-              config.empty() ? "built-in" : config.c_str(), db.frames,
-              base.teacher.empty() ? "off" : base.teacher.c_str(), o.eval_episodes,
-              static_cast<unsigned long long>(base.eval_seed));
+  const bool lead = job.rank() == 0;
+  if (lead)
+    std::printf("ablation: 3 configurations x %d seed(s) x %lld steps (%d envs x %d steps per iteration), config %s, "
+                "db %d frames, teacher %s; evaluation: %d fixed episodes at level 10 (seed %llu)\n",
+                o.seeds, static_cast<long long>(o.steps), base.num_envs, base.rollout_steps,
+                config.empty() ? "built-in" : config.c_str(), db.frames,
+                base.teacher.empty() ? "off" : base.teacher.c_str(), o.eval_episodes,
+                static_cast<unsigned long long>(base.eval_seed));
   std::fflush(stdout);
 
+  // Run j: configuration j / seeds, seed j % seeds + 1; each rank trains its share (rank j % ranks).
+  const std::vector<std::string> done = cli::spread_runs(job, "ablation/run", 3 * o.seeds, [&](int j) {
+    const Variant& v = kVariants[j / o.seeds];
+    const int seed = j % o.seeds + 1;
+    return run_to_json(train_one(db, index, o, base, v, static_cast<uint64_t>(seed),
+                                 o.out + "/" + v.name + "/seed" + std::to_string(seed)));
+  });
+  if (!lead) return;
   std::vector<std::vector<SeedRun>> results;
-  for (const Variant& v : kVariants) {
+  for (int k = 0; k < 3; ++k) {
     std::vector<SeedRun> runs;
-    for (int k = 0; k < o.seeds; ++k)
-      runs.push_back(train_one(db, index, o, base, v, static_cast<uint64_t>(k + 1),
-                               o.out + "/" + v.name + "/seed" + std::to_string(k + 1)));
-    write_band_csv(o.out + "/" + v.name + "/curve.csv", runs);
+    for (int s = 0; s < o.seeds; ++s) runs.push_back(run_from_json(done[static_cast<size_t>(k * o.seeds + s)]));
+    write_band_csv(o.out + "/" + kVariants[k].name + "/curve.csv", runs);
     results.push_back(std::move(runs));
   }
   const eval::EvalResult baseline = evaluate_at_level10(db, index, o, true, eval::baseline_controller(), base.eval_seed);
@@ -244,7 +288,13 @@ mmrl::cli::Registrar reg("experiment", [](CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--db", o->db, "database file (default: the training default, cached)")->check(CLI::ExistingFile);
   cmd->add_option("--cache", o->cache, "cache of the default database")->capture_default_str();
-  cmd->callback([o] { run_ablation(*o); });
+  cli::add_dist_options(cmd, o->dist);
+  cmd->callback([o] {
+    cli::run_job(o->dist, "experiment-ablation", [&](cli::RankJob& job) {
+      run_ablation(*o, job);
+      job.finish();
+    });
+  });
 });
 
 }  // namespace
