@@ -32,9 +32,9 @@ if(MMRL_BUILD_NATIVE)
   target_include_directories(mmrl_toy_rank PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(mmrl_dist_tests mmrl_toy_rank)
   target_compile_definitions(mmrl_dist_tests PRIVATE MMRL_TOY_RANK="$<TARGET_FILE:mmrl_toy_rank>")
-  add_test(NAME "mmrl train --nproc 2: same run twice, resume, a killed rank named; bench dist"
+  add_test(NAME "mmrl train --nproc 2: same run twice, resume, a killed rank named; bench train --data-parallel"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/train_cli_ranks.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/train_cli_ranks)
-  set_tests_properties("mmrl train --nproc 2: same run twice, resume, a killed rank named; bench dist" PROPERTIES TIMEOUT 300)
+  set_tests_properties("mmrl train --nproc 2: same run twice, resume, a killed rank named; bench train --data-parallel" PROPERTIES TIMEOUT 300)
   add_test(NAME "bench train --seeds and experiment ablation over 2 ranks give one process's runs"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/spread_runs_cli.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/spread_runs_cli)
   set_tests_properties("bench train --seeds and experiment ablation over 2 ranks give one process's runs" PROPERTIES TIMEOUT 300)

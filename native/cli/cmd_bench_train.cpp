@@ -1,13 +1,18 @@
 // `mmrl bench train`: per seed, env steps and training seconds until the deterministic mean
-// policy first solves all fixed evaluation episodes; evaluation time is reported apart.
+// policy first solves all fixed evaluation episodes; evaluation time is reported apart. Over the
+// ranks of a job (--nproc / --rank ...) the seeds' runs are spread over the ranks, or with
+// --data-parallel each seed's run is one data-parallel run over all of them (rank 0 evaluates),
+// and the traffic per iteration and per update is printed too: the figures a scaling estimate needs.
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +22,6 @@
 #include "native/cli/commands.h"
 #include "native/cli/rank_runs.h"
 #include "native/eval/evaluate.h"
-#include "native/tasks/run_database.h"
 #include "native/tasks/task_env.h"
 #include "native/ppo/trainer.h"
 
@@ -28,11 +32,11 @@ using namespace mmrl;
 struct BenchArgs {
   int seeds = 3, eval_every = 1, threads = 2;
   int64_t steps = 0;
-  bool full = false;
+  bool full = false, data_parallel = false;
   std::string config, db, cache = "runs/.cache";
   std::vector<std::string> sets;
   CLI::Option* threads_opt = nullptr;
-  cli::DistArgs dist;  // the seeds' runs spread over the job's ranks
+  cli::DistArgs dist;
 };
 
 double median(std::vector<double> v) {
@@ -40,6 +44,17 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t h = v.size() / 2;
   return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// Bytes this process passed to write-type system calls so far (/proc/self/io wchar): around an
+// iteration, where nothing else writes, that is its socket traffic (Gloo and the store).
+double written_bytes() {
+  std::ifstream in("/proc/self/io");
+  std::string key;
+  double v = 0;
+  while (in >> key >> v)
+    if (key == "wchar:") return v;
+  return 0;
 }
 
 // Env steps per second with random actions: what training could reach if PPO cost nothing.
@@ -59,41 +74,101 @@ double env_only_steps_per_second(tasks::BatchEnv& batch, int steps) {
   return static_cast<double>(steps) * n / sec;
 }
 
-// One seed's run to the first iteration that solves all fixed episodes (or the budget).
-nlohmann::json run_seed(const ppo::PpoConfig& c, const Database& db, const SearchIndex& index, const BenchArgs& a) {
-  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs));
-  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes);
+// One seed's run to the first iteration that solves all fixed episodes (or the budget), and what
+// this rank's collectives cost on the way (data-parallel: comm set; rank 0 evaluates, all stop).
+struct SeedRun {
+  int64_t hit_steps = -1, steps = 0, parameters = 0;
+  double hit_seconds = 0, seconds = 0, eval_seconds = 0, best = 0, rollout = 0, update = 0;
+  int iterations = 0, updates = 0;
+  double payload = 0, wchar = 0, calls = 0, comm_seconds = 0;  // summed over iterations
+};
+
+SeedRun run_seed(const ppo::PpoConfig& c, const Database& db, const SearchIndex& index, const BenchArgs& a,
+                 const std::shared_ptr<ppo::Communicator>& comm) {
+  const bool evaluates = !comm || comm->rank() == 0;
+  const int envs = comm ? ppo::rank_envs(c, comm->world_size()) : c.num_envs;
+  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, envs), comm);
+  trainer.synchronize();
+  std::unique_ptr<tasks::BatchEnv> eval_env;
+  if (evaluates) eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes);
   const eval::Controller mean_policy = [&](tasks::BatchEnv&, const float* obs, int n, float* act) {
     trainer.act_mean(obs, n, act);
   };
-  double eval_seconds = 0, best = 0;
-  int64_t hit_steps = -1;
-  double hit_seconds = 0;
-  ppo::IterationStats s;
+  SeedRun run;
+  run.parameters = static_cast<int64_t>(trainer.flat_parameters().size());
   while (!trainer.finished()) {
-    s = trainer.iterate();
+    const double p0 = comm ? comm->payload_bytes() : 0, k0 = comm ? comm->collective_calls() : 0;
+    const double s0 = comm ? comm->collective_seconds() : 0, w0 = written_bytes();
+    const ppo::IterationStats s = trainer.iterate();
+    if (comm) {
+      run.wchar += written_bytes() - w0;
+      run.payload += comm->payload_bytes() - p0;
+      run.calls += comm->collective_calls() - k0;
+      run.comm_seconds += comm->collective_seconds() - s0;
+    }
+    run.iterations = s.iteration;
+    run.updates += c.update_epochs * c.num_minibatches;
+    run.steps = s.steps;
+    run.seconds = s.wall_seconds;
+    run.rollout += s.rollout_seconds;
+    run.update += s.update_seconds;
     if (s.iteration % a.eval_every != 0 && !trainer.finished()) continue;
-    const eval::EvalResult r = eval::evaluate(*eval_env, mean_policy, c.eval_seed, eval_env->step_seconds());
-    eval_seconds += r.seconds;
-    best = std::max(best, r.success_ratio);
-    std::printf("  seed %llu  it %3d  %7lld steps  %6.2f s  train success %.2f  eval success %.2f  return %.2f\n",
-                static_cast<unsigned long long>(c.seed), s.iteration, static_cast<long long>(s.steps), s.wall_seconds,
-                s.success_ratio, r.success_ratio, r.mean_return);
-    std::fflush(stdout);
-    if (r.successes == r.episodes && hit_steps < 0) {
-      hit_steps = s.steps;
-      hit_seconds = s.wall_seconds;
+    float solved = 0;  // the evaluating rank's verdict, for every rank
+    if (evaluates) {
+      const eval::EvalResult r = eval::evaluate(*eval_env, mean_policy, c.eval_seed, eval_env->step_seconds());
+      run.eval_seconds += r.seconds;
+      run.best = std::max(run.best, r.success_ratio);
+      std::printf("  seed %llu  it %3d  %7lld steps  %6.2f s  train success %.2f  eval success %.2f  return %.2f\n",
+                  static_cast<unsigned long long>(c.seed), s.iteration, static_cast<long long>(s.steps),
+                  s.wall_seconds, s.success_ratio, r.success_ratio, r.mean_return);
+      std::fflush(stdout);
+      solved = r.successes == r.episodes ? 1.0f : 0.0f;
+    }
+    if (comm) comm->all_reduce_sum(&solved, 1);
+    if (solved > 0 && run.hit_steps < 0) {
+      run.hit_steps = s.steps;
+      run.hit_seconds = s.wall_seconds;
       if (!a.full) break;
     }
   }
-  if (hit_steps >= 0)
-    std::printf("seed %llu: 100%% at %lld steps, %.2f s training (eval %.2f s apart)\n",
-                static_cast<unsigned long long>(c.seed), static_cast<long long>(hit_steps), hit_seconds, eval_seconds);
-  else
-    std::printf("seed %llu: not solved within %lld steps (best eval success %.2f, %.2f s training)\n",
-                static_cast<unsigned long long>(c.seed), static_cast<long long>(s.steps), best, s.wall_seconds);
-  std::fflush(stdout);
-  return {{"hit_steps", hit_steps}, {"hit_seconds", hit_seconds}};
+  if (evaluates) {
+    if (run.hit_steps >= 0)
+      std::printf("seed %llu: 100%% at %lld steps, %.2f s training, %.0f steps/s (eval %.2f s apart)\n",
+                  static_cast<unsigned long long>(c.seed), static_cast<long long>(run.hit_steps), run.hit_seconds,
+                  run.steps / run.seconds, run.eval_seconds);
+    else
+      std::printf("seed %llu: not solved within %lld steps (best eval success %.2f, %.2f s training, %.0f steps/s)\n",
+                  static_cast<unsigned long long>(c.seed), static_cast<long long>(run.steps), run.best, run.seconds,
+                  run.steps / run.seconds);
+    std::fflush(stdout);
+  }
+  return run;
+}
+
+// Rank 0, data-parallel: every rank's traffic per iteration (gathered), and the gradient message.
+void print_traffic(const std::vector<SeedRun>& runs, const std::shared_ptr<ppo::Communicator>& comm) {
+  SeedRun t;
+  for (const SeedRun& r : runs) {
+    for (double SeedRun::*f : {&SeedRun::payload, &SeedRun::wchar, &SeedRun::calls, &SeedRun::comm_seconds,
+                               &SeedRun::rollout, &SeedRun::update})
+      t.*f += r.*f;
+    t.iterations += r.iterations, t.updates += r.updates, t.parameters = r.parameters;
+  }
+  const double it = std::max(1, t.iterations);
+  const double mine[4] = {t.payload / it, t.wchar / it, t.calls / it, t.comm_seconds / it};
+  const int W = comm ? comm->world_size() : 1;
+  std::vector<double> all(4 * static_cast<size_t>(W));
+  if (comm) comm->all_gather(mine, 4, all.data());
+  if (!comm || comm->rank() != 0) return;
+  std::printf("per iteration (rank 0): %.3f s rollout, %.3f s update\n", t.rollout / it, t.update / it);
+  for (int r = 0; r < W; ++r) {
+    const double* f = &all[4 * static_cast<size_t>(r)];
+    std::printf("rank %d per iteration: %.0f collectives, %.1f kB handed to them, %.1f kB written to sockets, "
+                "%.3f s in them (waits included)\n",
+                r, f[2], f[0] / 1e3, f[1] / 1e3, f[3]);
+  }
+  std::printf("per optimizer update (%.0f an iteration): one all-reduce of %lld gradients + 5 statistics = %.1f kB a rank\n",
+              t.updates / it, static_cast<long long>(t.parameters), 4.0 * (t.parameters + 5) / 1e3);
 }
 
 void run_bench(const BenchArgs& a, cli::RankJob& job) {
@@ -102,8 +177,11 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
   if (a.steps > 0) base.total_steps = a.steps;
   if (a.threads_opt->count()) base.threads = a.threads;
   for (const auto& s : a.sets) ppo::apply_override(base, s);
+  ppo::validate(base);
   if (a.seeds <= 0 || a.eval_every <= 0) throw std::runtime_error("bench train: --seeds and --eval-every must be > 0");
-  const bool lead = job.rank() == 0;
+  const int W = job.world_size();
+  const bool lead = job.rank() == 0, dp = a.data_parallel && job.comm();
+  if (dp) ppo::rank_envs(base, W);  // refuses a split that does not divide, on every rank
 
   const auto t_db = std::chrono::steady_clock::now();
   const Database db = cli::rank_database(job, a.db, a.cache);
@@ -111,36 +189,58 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
   if (lead) {
     std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
+    const std::string ranks = W == 1 ? ""
+                              : dp   ? ", data-parallel over " + std::to_string(W) + " ranks of " +
+                                         std::to_string(base.num_envs / W) + " envs"
+                                     : ", seeds spread over " + std::to_string(W) + " ranks";
     std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it"
                 "%s\n",
                 base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
-                static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every,
-                job.world_size() > 1 ? (", seeds spread over " + std::to_string(job.world_size()) + " ranks").c_str() : "");
+                static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every, ranks.c_str());
     std::fflush(stdout);
   }
 
-  const std::vector<std::string> results = cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
+  std::vector<SeedRun> runs;
+  auto seed_config = [&](int k) {
     ppo::PpoConfig c = base;
     c.seed = base.seed + k;
-    return run_seed(c, db, index, a).dump();
-  });
+    return c;
+  };
+  if (dp) {
+    for (int k = 0; k < a.seeds; ++k) runs.push_back(run_seed(seed_config(k), db, index, a, job.comm()));
+    print_traffic(runs, job.comm());
+  } else {
+    for (const std::string& text : cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
+           const SeedRun r = run_seed(seed_config(k), db, index, a, nullptr);
+           return nlohmann::json{r.hit_steps, r.hit_seconds, r.steps, r.seconds}.dump();
+         })) {
+      if (text.empty()) continue;  // another rank's seed, on a rank > 0
+      const nlohmann::json j = nlohmann::json::parse(text);
+      SeedRun r;
+      r.hit_steps = j.at(0).get<int64_t>(), r.hit_seconds = j.at(1).get<double>();
+      r.steps = j.at(2).get<int64_t>(), r.seconds = j.at(3).get<double>();
+      runs.push_back(r);
+    }
+  }
   if (!lead) return;
-  std::vector<double> solved_steps, solved_seconds;
+  std::vector<double> solved_steps, solved_seconds, rates;
   int unsolved = 0;
-  for (const std::string& text : results) {
-    const nlohmann::json r = nlohmann::json::parse(text);
-    if (r.at("hit_steps").get<int64_t>() < 0) {
+  for (const SeedRun& r : runs) {
+    rates.push_back(r.steps / r.seconds);
+    if (r.hit_steps < 0) {
       ++unsolved;
       continue;
     }
-    solved_steps.push_back(static_cast<double>(r.at("hit_steps").get<int64_t>()));
-    solved_seconds.push_back(r.at("hit_seconds").get<double>());
+    solved_steps.push_back(static_cast<double>(r.hit_steps));
+    solved_seconds.push_back(r.hit_seconds);
   }
   if (!solved_steps.empty())
     std::printf("median over %zu solved seeds: %.0f steps, %.2f s training to 100%%  (%d of %d seeds unsolved)\n",
                 solved_steps.size(), median(solved_steps), median(solved_seconds), unsolved, a.seeds);
   else
     std::printf("no seed reached 100%%\n");
+  std::printf("training throughput: median %.0f steps/s over the seeds (%d rank(s) x %d thread(s)%s)\n", median(rates),
+              W, base.threads, dp ? ", one run" : W > 1 ? ", a run each" : "");
 
   auto batch = tasks::make_task_batch(base.env, db, index, base.num_envs);
   std::printf("env-only throughput: %.0f steps/s (%d envs, random actions)\n",
@@ -159,6 +259,8 @@ mmrl::cli::Registrar reg("bench_train", [](CLI::App& app) {
   a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)");
   cmd->add_option("--eval-every", a->eval_every, "iterations between evaluations")->capture_default_str();
   cmd->add_flag("--full", a->full, "keep training after 100% (default: stop at the first)");
+  cmd->add_flag("--data-parallel", a->data_parallel,
+                "over ranks: each seed is one data-parallel run over all of them (default: seeds spread over the ranks)");
   cmd->add_option("--config", a->config, "JSON config")->check(CLI::ExistingFile);
   cmd->add_option("--set", a->sets, "override a config key: --set key=value");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
@@ -166,7 +268,7 @@ mmrl::cli::Registrar reg("bench_train", [](CLI::App& app) {
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
   cli::add_dist_options(cmd, a->dist);
   cmd->callback([a] {
-    cli::run_job(a->dist, "bench-train", [&](cli::RankJob& job) {
+    cli::run_job(a->dist, a->data_parallel ? "bench-train-data-parallel" : "bench-train", [&](cli::RankJob& job) {
       run_bench(*a, job);
       job.finish();
     });

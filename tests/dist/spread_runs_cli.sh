@@ -14,7 +14,7 @@ bench=(bench train --seeds 2 --steps 4096 --threads 1 --set eval_episodes=10 "${
 "$mmrl" "${bench[@]}" --nproc 2 > "$work/bench2.out" 2>&1 || { cat "$work/bench2.out"; fail "bench train --nproc 2"; }
 grep -q "seeds spread over 2 ranks" "$work/bench2.out" || fail "bench train --nproc 2 did not spread the seeds"
 # Per seed: its iterations' steps, successes and returns, and its verdict (seconds cut off).
-seeds() { grep -E "^ *seed [0-9]" "$1" | sed -E 's/ +[0-9.]+ s +train/ train/; s/, [0-9.]+ s training.*//' | sort; }
+seeds() { grep -E "^ *seed [0-9]" "$1" | sed -E 's/[0-9.]+ steps\/s//g; s/[0-9.]+ s( |,|\))/\1/g' | sort; }
 [ "$(seeds "$work/bench1.out" | wc -l)" -ge 4 ] || { cat "$work/bench1.out"; fail "bench train printed too little"; }
 diff <(seeds "$work/bench1.out") <(seeds "$work/bench2.out") || fail "bench train: seeds over 2 ranks differ from one process"
 echo "bench train --seeds 2 over 2 ranks: the same $(seeds "$work/bench1.out" | wc -l) lines as one process"

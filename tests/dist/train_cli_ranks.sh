@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `mmrl train --nproc 2` end to end on the plane task (a few iterations): the same seed and world
 # size give the same run twice, a --resume of it too, and a local rank killed mid-run is named by
-# rank 0, which stops instead of waiting; `mmrl bench dist --nproc 2` runs and prints its figures. Usage: train_cli_ranks.sh MMRL WORKDIR
+# rank 0, which stops instead of waiting; `mmrl bench train --data-parallel --nproc 2` runs and
+# prints its figures. Usage: train_cli_ranks.sh MMRL WORKDIR
 set -uo pipefail
 mmrl=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
@@ -44,9 +45,11 @@ grep -q "rank 1" "$work/k.out" || { cat "$work/k.out"; fail "rank 0's message do
 echo "killed rank 1: rank 0 stopped after ${took} s (exit $rc): $(grep -m1 "rank 1" "$work/k.out")"
 
 # The benchmark over 2 ranks runs and prints its traffic figures (a smoke test: no timing asserted).
-"$mmrl" bench dist --nproc 2 --seeds 1 --steps 2048 --cache "$work/cache" --set num_envs=32 --set eval_episodes=10 \
-  > "$work/bench.out" 2>&1 || { cat "$work/bench.out"; fail "bench dist"; }
-grep -q "^rank 1 per iteration: 56 collectives" "$work/bench.out" || { cat "$work/bench.out"; fail "bench dist: no rank 1 traffic line"; }
-grep -q "^per optimizer update" "$work/bench.out" || fail "bench dist: no per-update line"
-echo "bench dist over 2 ranks: $(grep -m1 '^rank 1 per iteration' "$work/bench.out")"
+"$mmrl" bench train --data-parallel --nproc 2 --threads 1 --seeds 1 --steps 2048 --cache "$work/cache" \
+  --set num_envs=32 --set eval_episodes=10 \
+  > "$work/bench.out" 2>&1 || { cat "$work/bench.out"; fail "bench train --data-parallel"; }
+grep -q "^rank 1 per iteration: 56 collectives" "$work/bench.out" ||
+  { cat "$work/bench.out"; fail "bench train --data-parallel: no rank 1 traffic line"; }
+grep -q "^per optimizer update" "$work/bench.out" || fail "bench train --data-parallel: no per-update line"
+echo "bench train --data-parallel over 2 ranks: $(grep -m1 '^rank 1 per iteration' "$work/bench.out")"
 rm -rf "$work"
