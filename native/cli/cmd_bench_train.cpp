@@ -145,22 +145,32 @@ SeedRun run_seed(const ppo::PpoConfig& c, const Database& db, const SearchIndex&
   return run;
 }
 
-// Rank 0, data-parallel: every rank's traffic per iteration (gathered), and the gradient message.
-void print_traffic(const std::vector<SeedRun>& runs, const std::shared_ptr<ppo::Communicator>& comm) {
+// Data-parallel (collective): rank 0 prints every rank's traffic per iteration, the gradient
+// message, and what the collectives cost alone.
+void print_traffic(const std::vector<SeedRun>& runs, ppo::Communicator& comm) {
   SeedRun t;
   for (const SeedRun& r : runs) {
-    for (double SeedRun::*f : {&SeedRun::payload, &SeedRun::wchar, &SeedRun::calls, &SeedRun::comm_seconds,
-                               &SeedRun::rollout, &SeedRun::update})
-      t.*f += r.*f;
+    for (double SeedRun::*f : {&SeedRun::payload, &SeedRun::wchar, &SeedRun::calls, &SeedRun::comm_seconds}) t.*f += r.*f;
     t.iterations += r.iterations, t.updates += r.updates, t.parameters = r.parameters;
   }
   const double it = std::max(1, t.iterations);
   const double mine[4] = {t.payload / it, t.wchar / it, t.calls / it, t.comm_seconds / it};
-  const int W = comm ? comm->world_size() : 1;
+  const int W = comm.world_size();
   std::vector<double> all(4 * static_cast<size_t>(W));
-  if (comm) comm->all_gather(mine, 4, all.data());
-  if (!comm || comm->rank() != 0) return;
-  std::printf("per iteration (rank 0): %.3f s rollout, %.3f s update\n", t.rollout / it, t.update / it);
+  comm.all_gather(mine, 4, all.data());
+  // The collectives alone, the ranks idle otherwise: what the network (here loopback) costs without
+  // the waits for a slower rank that the training figures include.
+  auto timed = [&](int reps, int64_t n, bool gather) {
+    std::vector<float> x(static_cast<size_t>(n), 1.0f), out(x.size() * W);
+    comm.all_reduce_sum(x.data(), n);  // warm-up
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < reps; ++k) gather ? comm.all_gather(x.data(), n, out.data()) : comm.all_reduce_sum(x.data(), n);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
+  };
+  const double grad_s = timed(50, t.parameters + 5, false), small_s = timed(200, 68, true);
+  if (comm.rank() != 0) return;
+  std::printf("collectives alone: all-reduce of the gradients %.3f ms, all-gather of 272 B (a step's normalizer) %.3f ms\n",
+              grad_s * 1e3, small_s * 1e3);
   for (int r = 0; r < W; ++r) {
     const double* f = &all[4 * static_cast<size_t>(r)];
     std::printf("rank %d per iteration: %.0f collectives, %.1f kB handed to them, %.1f kB written to sockets, "
@@ -208,7 +218,6 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
   };
   if (dp) {
     for (int k = 0; k < a.seeds; ++k) runs.push_back(run_seed(seed_config(k), db, index, a, job.comm()));
-    print_traffic(runs, job.comm());
   } else {
     for (const std::string& text : cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
            const SeedRun r = run_seed(seed_config(k), db, index, a, nullptr);
@@ -222,6 +231,7 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
       runs.push_back(r);
     }
   }
+  if (dp) print_traffic(runs, *job.comm());  // collective
   if (!lead) return;
   std::vector<double> solved_steps, solved_seconds, rates;
   int unsolved = 0;
@@ -239,6 +249,11 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
                 solved_steps.size(), median(solved_steps), median(solved_seconds), unsolved, a.seeds);
   else
     std::printf("no seed reached 100%%\n");
+  double rollout = 0, update = 0;  // rank 0's own runs
+  int iterations = 0;
+  for (const SeedRun& r : runs) rollout += r.rollout, update += r.update, iterations += r.iterations;
+  if (iterations > 0)
+    std::printf("per iteration (rank 0's runs): %.3f s rollout, %.3f s update\n", rollout / iterations, update / iterations);
   std::printf("training throughput: median %.0f steps/s over the seeds (%d rank(s) x %d thread(s)%s)\n", median(rates),
               W, base.threads, dp ? ", one run" : W > 1 ? ", a run each" : "");
 
