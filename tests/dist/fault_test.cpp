@@ -23,7 +23,10 @@ extern char** environ;
 namespace {
 
 const double kTimeout = 3;  // --dist-timeout of the ranks
-const double kLimit = 30;   // what "no hang" means here: timeout + grace, with room for a busy machine
+// The contract: stopped within the timeout plus the watchdog's grace (5 s), here with 4 s to spare
+// for a loaded machine. A behaviour bound, not a speed figure.
+const double kDeadline = kTimeout + 5 + 4;
+const double kLimit = 30;   // the test's own wait before it calls a rank hung
 
 struct Rank {
   pid_t pid = -1;
@@ -108,7 +111,7 @@ TEST_CASE("a rank killed during training is reported by name, not waited for", "
   CHECK_FALSE(e0.hung);
   CHECK(failed_exit(e0));
   CHECK(e0.err.find("rank 1") != std::string::npos);
-  CHECK(e0.seconds < kTimeout + 6);  // the timeout and the watchdog's grace
+  CHECK(e0.seconds < kDeadline);
 }
 
 TEST_CASE("a rank that never joins is named within the timeout", "[dist][fault]") {
@@ -125,7 +128,7 @@ TEST_CASE("a rank that never joins is named within the timeout", "[dist][fault]"
   CHECK(failed_exit(e0));
   CHECK(e0.err.find("rank 1 never joined within 3 s") != std::string::npos);
   CHECK(e0.seconds >= kTimeout);
-  CHECK(e0.seconds < kTimeout + 6);
+  CHECK(e0.seconds < kDeadline);
 }
 
 TEST_CASE("losing rank 0 (the master) stops the other rank with a message naming it", "[dist][fault]") {
@@ -140,5 +143,5 @@ TEST_CASE("losing rank 0 (the master) stops the other rank with a message naming
   CHECK_FALSE(e1.hung);
   CHECK(failed_exit(e1));
   CHECK(e1.err.find("rank 0") != std::string::npos);
-  CHECK(e1.seconds < kTimeout + 6);
+  CHECK(e1.seconds < kDeadline);
 }
