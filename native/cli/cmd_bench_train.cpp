@@ -219,12 +219,18 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
   if (dp) {
     for (int k = 0; k < a.seeds; ++k) runs.push_back(run_seed(seed_config(k), db, index, a, job.comm()));
   } else {
-    for (const std::string& text : cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
-           const SeedRun r = run_seed(seed_config(k), db, index, a, nullptr);
-           return nlohmann::json{r.hit_steps, r.hit_seconds, r.steps, r.seconds}.dump();
-         })) {
-      if (text.empty()) continue;  // another rank's seed, on a rank > 0
-      const nlohmann::json j = nlohmann::json::parse(text);
+    std::vector<SeedRun> own(static_cast<size_t>(a.seeds));  // the seeds this rank ran, whole
+    const std::vector<std::string> texts = cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
+      const SeedRun& r = own[static_cast<size_t>(k)] = run_seed(seed_config(k), db, index, a, nullptr);
+      return nlohmann::json{r.hit_steps, r.hit_seconds, r.steps, r.seconds}.dump();
+    });
+    for (int k = 0; k < a.seeds; ++k) {
+      if (k % W == job.rank()) {
+        runs.push_back(own[static_cast<size_t>(k)]);
+        continue;
+      }
+      if (texts[k].empty()) continue;  // another rank's seed, on a rank > 0
+      const nlohmann::json j = nlohmann::json::parse(texts[k]);
       SeedRun r;
       r.hit_steps = j.at(0).get<int64_t>(), r.hit_seconds = j.at(1).get<double>();
       r.steps = j.at(2).get<int64_t>(), r.seconds = j.at(3).get<double>();
