@@ -169,7 +169,7 @@ void print_traffic(const std::vector<SeedRun>& runs, ppo::Communicator& comm) {
   };
   const double grad_s = timed(50, t.parameters + 5, false), small_s = timed(200, 68, true);
   if (comm.rank() != 0) return;
-  std::printf("collectives alone: all-reduce of the gradients %.3f ms, all-gather of 272 B (a step's normalizer) %.3f ms\n",
+  std::printf("collectives alone: all-reduce of the gradients %.3f ms, all-gather of 272 B (the plane task's normalizer message) %.3f ms\n",
               grad_s * 1e3, small_s * 1e3);
   for (int r = 0; r < W; ++r) {
     const double* f = &all[4 * static_cast<size_t>(r)];
