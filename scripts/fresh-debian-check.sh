@@ -188,7 +188,8 @@ echo
 say "commit ${commit:0:12}; Debian $(cat "$root/etc/debian_version") minbase root; mirror $mirror"
 say "packages: $n_minbase after debootstrap, $n_base with git + ca-certificates, $n_setup after set-up ($((n_setup - n_base)) installed by scripts/setup.sh)"
 say "node: Debian's /usr/bin/node $node_debian (emscripten's); the scripts' $node_scripts"
-say "times: debootstrap $(elapsed "$t_debootstrap"), git + ca-certificates $(elapsed "$t_base"), set-up ${t_setup:+$(elapsed "$t_setup")}${t_setup:-did not finish}, tests $(elapsed $((t_test_all - ${t_setup:-0}))) (scripts/test.sh $(elapsed "$t_test_all") in all)"
+setup_text="did not finish"; [ -n "$t_setup" ] && setup_text=$(elapsed "$t_setup")
+say "times: debootstrap $(elapsed "$t_debootstrap"), git + ca-certificates $(elapsed "$t_base"), set-up $setup_text, tests $(elapsed $((t_test_all - ${t_setup:-0}))) (scripts/test.sh $(elapsed "$t_test_all") in all)"
 say "test: ${summary:-no summary line (exit $test_rc)}"
 say "demo: $demo"
 if [ "$test_rc" -eq 0 ] && [ -n "$summary" ] && [[ $demo != FAILED* ]]; then
