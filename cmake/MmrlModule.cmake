@@ -28,5 +28,5 @@ function(mmrl_add_tests name)
     MMRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MMRL_MOCAP_DIR="${MMRL_MOCAP_DIR}")
   catch_discover_tests(mmrl_${name}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES TIMEOUT 900)
+    PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "MMRL_SKIPPED:" LABELS ${name})
 endfunction()

@@ -12,6 +12,7 @@ APT_PACKAGES=(
   emscripten node-acorn             # Debian's emscripten finds acorn only through NODE_PATH=/usr/share/nodejs
   chromium                          # browser tests (playwright-core drives it; never downloads a browser)
   gnuplot-nox                       # training curves as PNG/SVG
+  clang libclang-rt-14-dev llvm     # fuzzers (libFuzzer) and sanitizer builds (ASan, UBSan, TSan); llvm-symbolizer
 )
 
 missing=()

@@ -1,6 +1,8 @@
 # Data flows one way: anim -> bvh -> synth -> db -> search -> matcher -> env.
+# io (files written atomically) is a leaf the writers use.
+mmrl_add_module(io)
 mmrl_add_module(anim)
-mmrl_add_module(bvh DEPS mmrl_anim)
+mmrl_add_module(bvh DEPS mmrl_anim mmrl_io)
 mmrl_add_module(synth DEPS mmrl_bvh)
 mmrl_add_module(db DEPS mmrl_synth)
 mmrl_add_module(search DEPS mmrl_db)
@@ -8,4 +10,4 @@ mmrl_add_module(matcher DEPS mmrl_search)
 mmrl_add_module(env DEPS mmrl_matcher)
 
 add_library(mmrl_core INTERFACE)
-target_link_libraries(mmrl_core INTERFACE mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env)
+target_link_libraries(mmrl_core INTERFACE mmrl_io mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env)

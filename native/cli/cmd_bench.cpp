@@ -9,6 +9,7 @@
 
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "shared/db/database_sources.h"
 #include "shared/search/search_benchmark.h"
 
@@ -62,10 +63,10 @@ mmrl::cli::Registrar reg("bench", [](CLI::App& app) {
   CLI::App* bench = mmrl::cli::bench_app(app);
   CLI::App* cmd = bench->add_subcommand("search", "Nearest-frame search speed: brute force vs the exact index");
   cmd->add_option("--frames", o->frames, "database size to benchmark (synthesized, replicated if needed)")
-      ->capture_default_str();
-  cmd->add_option("--queries", o->queries, "realistic queries timed")->capture_default_str();
+      ->capture_default_str()->check(mmrl::cli::in_range<int>(1, 10000000));
+  cmd->add_option("--queries", o->queries, "realistic queries timed")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000000));
   cmd->add_option("--db", o->db_path, "database file to start from instead of synthesizing")->check(CLI::ExistingFile);
-  cmd->add_option("--seed", o->seed, "synthesizer and query seed")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "synthesizer and query seed")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_flag("--no-mirror", o->no_mirror, "synthesize without mirrored copies");
   cmd->callback([o] { run(*o); });
 });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 // The `bench` parent belongs to the search CLI; until its header exists this command stays out.
 #if __has_include("native/cli/bench_app.h")
 #include "native/cli/bench_app.h"
@@ -103,11 +104,11 @@ mmrl::cli::Registrar reg("bench_env", [](CLI::App& app) {
   auto opts = std::make_shared<Options>();
   CLI::App* bench = mmrl::cli::bench_app(app);
   CLI::App* cmd = bench->add_subcommand("env", "Environment-only throughput (steps/s per core), random and baseline actions");
-  cmd->add_option("--envs", opts->envs, "environments stepped together")->capture_default_str();
-  cmd->add_option("--steps", opts->steps, "vectorized steps per run")->capture_default_str();
+  cmd->add_option("--envs", opts->envs, "environments stepped together")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 4096));
+  cmd->add_option("--steps", opts->steps, "vectorized steps per run")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 10000000));
   cmd->add_option("--minutes", opts->minutes, "minutes of synthesized data for the default database")
-      ->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "database and env seed")->capture_default_str();
+      ->capture_default_str()->check(mmrl::cli::in_range<double>(0.05, 600.0));
+  cmd->add_option("--seed", opts->seed, "database and env seed")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_option("--db", opts->db_path, "database file (default: synthesize one)");
   cmd->callback([opts] { bench_env(*opts); });
 });

@@ -11,6 +11,7 @@
 
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/ppo/run_database.h"
 #include "shared/env/baseline.h"
 #include "shared/env/obstacle_env.h"
@@ -113,10 +114,10 @@ mmrl::cli::Registrar reg("bench", [](CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* bench = mmrl::cli::bench_app(app);
   CLI::App* cmd = bench->add_subcommand("obstacles", "Obstacle task speed: sensor, hash, motion, steps/s per core");
-  cmd->add_option("--envs", o->envs, "envs in the VecEnv")->capture_default_str();
-  cmd->add_option("--steps", o->steps, "VecEnv steps timed")->capture_default_str();
-  cmd->add_option("--sensor-calls", o->sensor_calls, "sensor calls timed")->capture_default_str();
-  cmd->add_option("--level", o->level, "curriculum level (obstacle speed)")->capture_default_str()->check(CLI::Range(0, 10));
+  cmd->add_option("--envs", o->envs, "envs in the VecEnv")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 4096));
+  cmd->add_option("--steps", o->steps, "VecEnv steps timed")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 10000000));
+  cmd->add_option("--sensor-calls", o->sensor_calls, "sensor calls timed")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000000));
+  cmd->add_option("--level", o->level, "curriculum level (obstacle speed)")->capture_default_str()->check(mmrl::cli::in_range<int>(0, 10));
   cmd->add_option("--db", o->db, "database file (default: the training default, cached)")->check(CLI::ExistingFile);
   cmd->add_option("--cache", o->cache, "cache of the default database")->capture_default_str();
   cmd->callback([o] { run(*o); });

@@ -1,6 +1,10 @@
 // `mmrl bench train`: per seed, env steps and training seconds until the deterministic mean
-// policy first solves all fixed evaluation episodes; evaluation time is reported apart.
+// policy first solves all fixed evaluation episodes; evaluation time is reported apart. Run idle and
+// with the other cores busy, since a shared machine is the usual case.
+#include <signal.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -8,10 +12,13 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/ppo/evaluate.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
@@ -23,6 +30,7 @@ using namespace mmrl;
 
 struct BenchArgs {
   int seeds = 3, eval_every = 1, threads = 2;
+  std::string load = "both";
   int64_t steps = 0;
   bool full = false;
   std::string config, db, cache = "runs/.cache";
@@ -54,25 +62,38 @@ double env_only_steps_per_second(ppo::BatchEnv& batch, int steps) {
   return static_cast<double>(steps) * n / sec;
 }
 
-void run_bench(const BenchArgs& a) {
-  ppo::PpoConfig base;
-  if (!a.config.empty()) base = ppo::load_config(a.config);
-  if (a.steps > 0) base.total_steps = a.steps;
-  if (a.threads_opt->count()) base.threads = a.threads;
-  for (const auto& s : a.sets) ppo::apply_override(base, s);
-  if (a.seeds <= 0 || a.eval_every <= 0) throw std::runtime_error("bench train: --seeds and --eval-every must be > 0");
+// The other cores made busy, as a build beside the training does: one spinning child process per core
+// but one. Killed when the scope ends.
+class BusyCores {
+ public:
+  explicit BusyCores(int n) {
+    for (int i = 0; i < n; ++i) {
+      const pid_t pid = ::fork();
+      if (pid == 0) {
+        for (volatile unsigned long k = 0;; k = k + 1) {
+        }
+      }
+      if (pid > 0) pids_.push_back(pid);
+    }
+  }
+  ~BusyCores() {
+    for (pid_t pid : pids_) ::kill(pid, SIGKILL);
+    for (pid_t pid : pids_) ::waitpid(pid, nullptr, 0);
+  }
+  BusyCores(const BusyCores&) = delete;
+  BusyCores& operator=(const BusyCores&) = delete;
 
-  const auto t_db = std::chrono::steady_clock::now();
-  const Database db = ppo::run_database(a.db, a.cache);
-  const SearchIndex index(db);
-  std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
-  std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it\n",
-              base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
-              static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every);
+ private:
+  std::vector<pid_t> pids_;
+};
 
-  std::vector<double> solved_steps, solved_seconds;
+struct Figures {
+  std::vector<double> steps, seconds;  // per solved seed
   int unsolved = 0;
+};
+
+Figures bench_seeds(const ppo::PpoConfig& base, const BenchArgs& a, const Database& db, const SearchIndex& index) {
+  Figures out;
   for (int k = 0; k < a.seeds; ++k) {
     ppo::PpoConfig c = base;
     c.seed = base.seed + k;
@@ -101,21 +122,62 @@ void run_bench(const BenchArgs& a) {
       }
     }
     if (hit_steps >= 0) {
-      solved_steps.push_back(static_cast<double>(hit_steps));
-      solved_seconds.push_back(hit_seconds);
+      out.steps.push_back(static_cast<double>(hit_steps));
+      out.seconds.push_back(hit_seconds);
       std::printf("seed %llu: 100%% at %lld steps, %.2f s training (eval %.2f s apart)\n",
                   static_cast<unsigned long long>(c.seed), static_cast<long long>(hit_steps), hit_seconds, eval_seconds);
     } else {
-      ++unsolved;
+      ++out.unsolved;
       std::printf("seed %llu: not solved within %lld steps (best eval success %.2f, %.2f s training)\n",
                   static_cast<unsigned long long>(c.seed), static_cast<long long>(s.steps), best, s.wall_seconds);
     }
   }
-  if (!solved_steps.empty())
-    std::printf("median over %zu solved seeds: %.0f steps, %.2f s training to 100%%  (%d of %d seeds unsolved)\n",
-                solved_steps.size(), median(solved_steps), median(solved_seconds), unsolved, a.seeds);
-  else
-    std::printf("no seed reached 100%%\n");
+  return out;
+}
+
+std::string summary(const Figures& f, int seeds) {
+  char buf[256];
+  if (f.steps.empty()) {
+    std::snprintf(buf, sizeof buf, "no seed reached 100%%");
+  } else {
+    std::snprintf(buf, sizeof buf, "median %.0f steps, %.2f s training to 100%% (%d of %d seeds unsolved)",
+                  median(f.steps), median(f.seconds), f.unsolved, seeds);
+  }
+  return buf;
+}
+
+void run_bench(const BenchArgs& a) {
+  ppo::PpoConfig base;
+  if (!a.config.empty()) base = ppo::load_config(a.config);
+  if (a.steps > 0) base.total_steps = a.steps;
+  if (a.threads_opt->count()) base.threads = a.threads;
+  for (const auto& s : a.sets) ppo::apply_override(base, s);
+  if (a.load != "both" && a.load != "idle" && a.load != "loaded")
+    throw std::runtime_error("bench train: --load must be both, idle or loaded");
+
+  const auto t_db = std::chrono::steady_clock::now();
+  const Database db = ppo::run_database(a.db, a.cache);
+  const SearchIndex index(db);
+  std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
+  std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it\n",
+              base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
+              static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every);
+
+  // Idle, then with every other core busy (as when a build runs beside the training).
+  const int busy = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  std::string idle_line, loaded_line;
+  if (a.load != "loaded") {
+    std::printf("-- idle\n");
+    idle_line = summary(bench_seeds(base, a, db, index), a.seeds);
+  }
+  if (a.load != "idle") {
+    std::printf("-- loaded: %d other core(s) kept busy by spinning processes\n", busy);
+    BusyCores load(busy);
+    loaded_line = summary(bench_seeds(base, a, db, index), a.seeds);
+  }
+  if (!idle_line.empty()) std::printf("idle   (%d threads): %s\n", base.threads, idle_line.c_str());
+  if (!loaded_line.empty()) std::printf("loaded (%d threads, %d busy core(s)): %s\n", base.threads, busy, loaded_line.c_str());
 
   auto batch = ppo::make_task_batch(base.env, db, index, base.num_envs);
   std::printf("env-only throughput: %.0f steps/s (%d envs, random actions)\n",
@@ -129,11 +191,13 @@ mmrl::cli::Registrar reg("bench_train", [](CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* bench = mmrl::cli::bench_app(app);
   CLI::App* cmd = bench->add_subcommand("train", "Steps and seconds until PPO solves all fixed plane episodes");
-  cmd->add_option("--seeds", a->seeds, "seeds (config seed, +1, ...)")->capture_default_str();
-  cmd->add_option("--steps", a->steps, "step budget per seed (default: the config's)");
-  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)");
-  cmd->add_option("--eval-every", a->eval_every, "iterations between evaluations")->capture_default_str();
+  cmd->add_option("--seeds", a->seeds, "seeds (config seed, +1, ...)")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100));
+  cmd->add_option("--steps", a->steps, "step budget per seed (default: the config's)")->check(mmrl::cli::in_range<int64_t>(1, ppo::kMaxTotalSteps));
+  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)")->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  cmd->add_option("--eval-every", a->eval_every, "iterations between evaluations")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000000));
   cmd->add_flag("--full", a->full, "keep training after 100% (default: stop at the first)");
+  cmd->add_option("--load", a->load, "both: idle, then with the other cores busy; or idle / loaded only")
+      ->capture_default_str();
   cmd->add_option("--config", a->config, "JSON config")->check(CLI::ExistingFile);
   cmd->add_option("--set", a->sets, "override a config key: --set key=value");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")

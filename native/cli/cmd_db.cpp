@@ -10,8 +10,11 @@
 #include <vector>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
+#include "shared/db/database_check.h"
 #include "shared/db/database_sources.h"
 #include "shared/db/database_stats.h"
+#include "shared/io/atomic_file.h"
 
 namespace {
 
@@ -57,6 +60,7 @@ void print_summary(const mmrl::Database& db) {
 
 void run_build(const BuildArgs& a) {
   if (a.synth == !a.bvh.empty()) throw std::invalid_argument("db build: give exactly one of --synth or --bvh");
+  mmrl::io::check_writable(a.out);  // before the build, not after it
   const auto t0 = std::chrono::steady_clock::now();
   mmrl::Database db;
   if (a.synth) {
@@ -64,7 +68,6 @@ void run_build(const BuildArgs& a) {
     db = mmrl::build_default_database(a.seed, a.minutes, !a.no_mirror);
   } else {
     mmrl::ImportOptions io;
-    if (a.scale < 0.0) throw std::invalid_argument("db build: --scale must be > 0");
     io.scale = a.scale;
     io.role_map_json = roles_json(a.roles);
     mmrl::DatabaseBuildOptions o;
@@ -72,6 +75,12 @@ void run_build(const BuildArgs& a) {
     db = mmrl::build_database_from_bvh(a.bvh, io, o);
   }
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A database no task can use is refused here, not at train or eval time.
+  try {
+    for (const std::string& w : mmrl::check_database_usable(db)) std::fprintf(stderr, "db build: warning: %s\n", w.c_str());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("db build: ") + e.what() + "; nothing written to " + a.out);
+  }
   mmrl::save_database(a.out, db);
   std::printf("wrote %s (%llu bytes on disk) in %.2f s\n", a.out.c_str(),
               static_cast<unsigned long long>(std::filesystem::file_size(a.out)), build_s);
@@ -98,10 +107,10 @@ mmrl::cli::Registrar reg("db", [](CLI::App& app) {
   auto* build = db->add_subcommand("build", "Build a database from synthesized motion or BVH files");
   build->add_option("--out", args->out, "Output database file")->required();
   auto* synth = build->add_flag("--synth", args->synth, "Use the procedural locomotion synthesizer");
-  build->add_option("--seed", args->seed, "Synthesizer seed")->needs(synth);
-  build->add_option("--minutes", args->minutes, "Synthesized minutes (before mirroring)")->needs(synth);
+  build->add_option("--seed", args->seed, "Synthesizer seed")->needs(synth)->check(mmrl::cli::any_seed());
+  build->add_option("--minutes", args->minutes, "Synthesized minutes (before mirroring)")->needs(synth)->check(mmrl::cli::in_range<double>(0.05, 600.0));
   auto* bvh = build->add_option("--bvh", args->bvh, "BVH files or directories of them")->expected(1, -1);
-  build->add_option("--scale", args->scale, "File units -> metres (default: inferred)")->needs(bvh);
+  build->add_option("--scale", args->scale, "File units -> metres (default: inferred)")->needs(bvh)->check(mmrl::cli::in_range<double>(0.0, 1e6));
   build->add_option("--roles", args->roles, "Role overrides: a JSON object or a file with one")->needs(bvh);
   synth->excludes(bvh);
   build->add_flag("--no-mirror", args->no_mirror, "Do not add mirrored copies of the clips");

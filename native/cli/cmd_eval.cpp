@@ -2,11 +2,11 @@
 // or the spring baseline; prints success ratio, time to target (mean, std, median), return.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/onnx/onnx_controller.h"
 #include "native/ppo/baseline_controller.h"
 #include "native/ppo/eval_report.h"
@@ -16,6 +16,7 @@
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
 #include "shared/env/curriculum.h"
+#include "shared/io/atomic_file.h"
 
 namespace {
 
@@ -34,7 +35,7 @@ struct EvalArgs {
 
 void run_eval(const EvalArgs& a) {
   if (a.policy.empty() == a.controller.empty()) throw std::runtime_error("eval: give exactly one of --policy or --controller");
-  if (a.episodes <= 0) throw std::runtime_error("eval: --episodes must be > 0");
+  if (!a.json.empty()) io::check_writable(a.json);  // before the evaluation, not after it
   std::unique_ptr<onnx_policy::OnnxPolicy> policy;
   std::string env = a.env;
   if (!a.policy.empty()) {
@@ -80,7 +81,7 @@ void run_eval(const EvalArgs& a) {
                 100.0 * replaced / std::max(1L, steps));
   }
   std::printf("  eval wall time    %.2f s\n", r.seconds);
-  if (!a.json.empty()) std::ofstream(a.json) << ppo::eval_json(label, r) << "\n";
+  if (!a.json.empty()) io::write_file_atomic(a.json, ppo::eval_json(label, r) + "\n");
 }
 
 mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
@@ -89,25 +90,25 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
   cmd->add_option("--controller", a->controller, "built-in controller: baseline, or planner (obstacles; looks ahead in a copy of the env)");
   cmd->add_option("--planner-horizon", a->planner.horizon, "planner: steps simulated per candidate")
-      ->capture_default_str();
+      ->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000));
   cmd->add_option("--planner-headings", a->planner.heading_offsets_deg, "planner: heading offsets from the goal bearing, degrees")
-      ->delimiter(',');
-  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',');
-  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)");
+      ->delimiter(',')->check(mmrl::cli::in_range<float>(-360.0f, 360.0f));
+  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',')->check(mmrl::cli::in_range<float>(0.0f, 20.0f));
+  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)")->check(mmrl::cli::in_range<float>(0.0f, 0.999f));
   cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
-  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
+  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)")->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
   cmd->add_option("--proposals", a->proposals,
                   "obstacles: search at run time among the action and K-1 samples around it: the action is played "
                   "if it survives a look-ahead of --planner-horizon steps, else the best-scoring sample "
-                  "(--noise-seed seeds the samples)");
+                  "(--noise-seed seeds the samples)")->check(mmrl::cli::in_range<int>(0, 1024));
   cmd->add_option("--proposal-std", a->search.std_unit, "std of those samples, in units of each dim's half range")
-      ->capture_default_str();
-  cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
+      ->capture_default_str()->check(mmrl::cli::in_range<float>(0.0f, 10.0f));
+  cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
   cmd->add_option("--action-noise", a->action_noise,
                   "add Gaussian noise to every action: std in units of each dim's half range (the policy's unit space)")
-      ->capture_default_str();
-  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str();
+      ->capture_default_str()->check(mmrl::cli::in_range<float>(0.0f, 10.0f));
+  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str()->check(mmrl::cli::any_seed());
+  cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/onnx/onnx_export.h"
 #include "native/ppo/baseline_controller.h"
 #include "native/ppo/evaluate.h"
@@ -24,6 +25,7 @@
 #include "native/ppo/task_env.h"
 #include "native/ppo/trainer.h"
 #include "shared/env/curriculum.h"
+#include "shared/io/atomic_file.h"
 
 namespace {
 
@@ -68,7 +70,7 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
   c.curriculum = v.curriculum;
   ppo::validate(c);
   fs::create_directories(dir);
-  { std::ofstream(dir + "/config.json") << ppo::to_json(c) << "\n"; }
+  io::write_file_atomic(dir + "/config.json", ppo::to_json(c) + "\n");
   ppo::Trainer trainer(c, ppo::make_task_batch("obstacles", db, index, c.num_envs, {c.hit_reward, c.curriculum}));
   ppo::RunLog log(dir, -1);
   SeedRun r;
@@ -91,15 +93,18 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
       db, index, o, v.hit_reward,
       [&trainer](ppo::BatchEnv&, const float* obs, int n, float* actions) { trainer.act_mean(obs, n, actions); },
       c.eval_seed);
-  { std::ofstream(dir + "/eval.json") << "{\"success_ratio\":" << r.eval.success_ratio << ",\"collisions\":"
-                                      << r.eval.collisions << ",\"episodes\":" << r.eval.episodes
-                                      << ",\"time_mean\":" << r.eval.time_mean << "}\n"; }
+  {
+    std::ostringstream e;
+    e << "{\"success_ratio\":" << r.eval.success_ratio << ",\"collisions\":" << r.eval.collisions
+      << ",\"episodes\":" << r.eval.episodes << ",\"time_mean\":" << r.eval.time_mean << "}\n";
+    io::write_file_atomic(dir + "/eval.json", e.str());
+  }
   return r;
 }
 
 // Per iteration over seeds: steps, return mean/min/max, success mean/min/max, level mean.
 void write_band_csv(const std::string& path, const std::vector<SeedRun>& runs) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "iteration,steps,return_mean,return_min,return_max,success_mean,success_min,success_max,level_mean\n";
   size_t iters = runs[0].curve.size();
   for (const SeedRun& r : runs) iters = std::min(iters, r.curve.size());
@@ -114,6 +119,7 @@ void write_band_csv(const std::string& path, const std::vector<SeedRun>& runs) {
     f << i + 1 << "," << runs[0].curve[i].steps << "," << rm << "," << rlo << "," << rhi << "," << sm << "," << slo
       << "," << shi << "," << lv << "\n";
   }
+  io::write_file_atomic(path, f.str());
 }
 
 std::string plot_script(const std::string& out, bool band) {
@@ -215,11 +221,11 @@ void run_ablation(Options o) {
      << o.eval_episodes << " fixed evaluation episodes at level 10 (eval seed " << base.eval_seed
      << "), deterministic policy (action mean). Wall time of the whole experiment: " << fmt("%.0f", total)
      << " s.\n\n" << t.str() << "\n![ablation](ablation.png)\n";
-  { std::ofstream(o.out + "/results.md") << md.str(); }
+  io::write_file_atomic(o.out + "/results.md", md.str());
   std::printf("\n%s\n", t.str().c_str());
 
   const bool band = o.seeds > 1;
-  { std::ofstream(o.out + "/ablation.gp") << plot_script(o.out, band); }
+  io::write_file_atomic(o.out + "/ablation.gp", plot_script(o.out, band));
   const std::string cmd = "gnuplot '" + o.out + "/ablation.gp' 2>&1";
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::system(cmd.c_str()) == 0)
     std::printf("wrote %s/ablation.png, %s/results.md (%.0f s in all)\n", o.out.c_str(), o.out.c_str(), total);
@@ -233,13 +239,13 @@ mmrl::cli::Registrar reg("experiment", [](CLI::App& app) {
   CLI::App* exp = app.add_subcommand("experiment", "Experiments of the paper");
   exp->require_subcommand(1);
   CLI::App* cmd = exp->add_subcommand("ablation", "Obstacle task: ours vs no hit reward vs no curriculum");
-  cmd->add_option("--steps", o->steps, "env steps per configuration and seed")->capture_default_str();
-  cmd->add_option("--seeds", o->seeds, "seeds per configuration (1..K)")->capture_default_str();
+  cmd->add_option("--steps", o->steps, "env steps per configuration and seed")->capture_default_str()->check(mmrl::cli::in_range<int64_t>(1, ppo::kMaxTotalSteps));
+  cmd->add_option("--seeds", o->seeds, "seeds per configuration (1..K)")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100));
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
   cmd->add_flag("--short", o->is_short, "at most 98304 steps per configuration (about 10 minutes in all)");
   cmd->add_flag("--with-teacher", o->with_teacher, "keep the config's teacher (default: off, the paper's PPO)");
-  cmd->add_option("--eval-episodes", o->eval_episodes, "fixed evaluation episodes at level 10")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "torch threads")->capture_default_str();
+  cmd->add_option("--eval-episodes", o->eval_episodes, "fixed evaluation episodes at level 10")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
+  cmd->add_option("--threads", o->threads, "torch threads")->capture_default_str()->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--config", o->config, "PPO config (default configs/obstacles.json when present)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--db", o->db, "database file (default: the training default, cached)")->check(CLI::ExistingFile);

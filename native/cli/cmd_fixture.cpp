@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "shared/db/database_sources.h"
+#include "shared/io/atomic_file.h"
 #include "shared/matcher/matcher.h"
 #include "shared/search/search.h"
 #include "wasm/search_timing.h"
@@ -44,9 +46,7 @@ nlohmann::json row(const float* v, int n) { return std::vector<float>(v, v + n);
 void write_json(const std::string& path, const nlohmann::json& j) {
   std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("fixture: cannot write " + path);
-  out << j.dump() << "\n";
+  mmrl::io::write_file_atomic(path, j.dump() + "\n");
 }
 
 // The matcher script the node test replays: reset, then each step search with the
@@ -158,15 +158,15 @@ mmrl::cli::Registrar reg("fixture", [](CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* c = app.add_subcommand("fixture", "Write the native reference the wasm parity tests compare against");
   c->add_option("--out", o->out, "JSON path; the database is written beside it as <stem>.mmrldb")->capture_default_str();
-  c->add_option("--seed", o->seed, "Synthesizer seed")->capture_default_str();
-  c->add_option("--minutes", o->minutes, "Minutes of synthesized motion")->capture_default_str()->check(CLI::Range(0.05, 120.0));
+  c->add_option("--seed", o->seed, "Synthesizer seed")->capture_default_str()->check(mmrl::cli::any_seed());
+  c->add_option("--minutes", o->minutes, "Minutes of synthesized motion")->capture_default_str()->check(mmrl::cli::in_range<double>(0.05, 120.0));
   c->add_option("--mirror", o->mirror, "Add mirrored clips")->capture_default_str();
-  c->add_option("--frames", o->feature_frames, "Frames whose features are written")->capture_default_str();
-  c->add_option("--queries", o->queries, "Search queries written with their results")->capture_default_str();
-  c->add_option("--matcher-steps", o->matcher_steps, "Steps of the matcher run")->capture_default_str();
+  c->add_option("--frames", o->feature_frames, "Frames whose features are written")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
+  c->add_option("--queries", o->queries, "Search queries written with their results")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
+  c->add_option("--matcher-steps", o->matcher_steps, "Steps of the matcher run")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
   c->add_option("--bench-out", o->bench_out, "Also time search (brute, index) on a bigger database; JSON path");
-  c->add_option("--bench-minutes", o->bench_minutes, "Minutes for the timing database")->capture_default_str();
-  c->add_option("--bench-queries", o->bench_queries, "Timed queries")->capture_default_str();
+  c->add_option("--bench-minutes", o->bench_minutes, "Minutes for the timing database")->capture_default_str()->check(mmrl::cli::in_range<double>(0.05, 600.0));
+  c->add_option("--bench-queries", o->bench_queries, "Timed queries")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000000));
   c->callback([o] { run(*o); });
 });
 

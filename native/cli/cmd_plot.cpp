@@ -10,6 +10,7 @@
 
 #include "native/cli/commands.h"
 #include "native/ppo/plot_script.h"
+#include "shared/io/atomic_file.h"
 
 namespace {
 
@@ -36,7 +37,7 @@ void run_plot(const PlotArgs& a) {
   fs::create_directories(out);
   const std::string png = fs::absolute(out / "curves.png").string(), svg = fs::absolute(out / "curves.svg").string();
   const std::string script = (out / "curves.gp").string();
-  { std::ofstream(script) << mmrl::ppo::curves_script(runs, png, svg, task); }
+  mmrl::io::write_file_atomic(script, mmrl::ppo::curves_script(runs, png, svg, task));
   const std::string cmd = "gnuplot '" + script + "'";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot: gnuplot failed on " + script);
   std::printf("wrote %s and %s (script %s)\n", png.c_str(), svg.c_str(), script.c_str());

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "shared/bvh/bvh_writer.h"
+#include "shared/io/atomic_file.h"
 #include "shared/synth/synthesizer.h"
 
 namespace {
@@ -48,9 +50,7 @@ void run_synth(const SynthArgs& a) {
     labels[c.name] = segs;
   }
   const fs::path label_path = fs::path(a.out) / "labels.json";
-  std::ofstream lf(label_path);
-  if (!lf) throw std::runtime_error("cannot write '" + label_path.string() + "'");
-  lf << labels.dump(1) << "\n";
+  mmrl::io::write_file_atomic(label_path.string(), labels.dump(1) + "\n");
   std::printf("total: %zu clips, %.1f s (%.2f min), seed %llu, centimetres, Y up, 60 fps; synthesized in %.3f s\n",
               clips.size(), total, total / 60.0, static_cast<unsigned long long>(a.seed), synth_seconds);
 }
@@ -59,9 +59,9 @@ mmrl::cli::Registrar reg("synth", [](CLI::App& app) {
   auto args = std::make_shared<SynthArgs>();
   CLI::App* sub = app.add_subcommand("synth", "Write the procedural locomotion data set as BVH files");
   sub->add_option("--out", args->out, "Output folder (created if missing)")->required();
-  sub->add_option("--seed", args->seed, "Random seed (same seed, same files)");
-  sub->add_option("--minutes", args->minutes, "Total length in minutes")->check(CLI::Range(0.01, 600.0));
-  sub->add_option("--clip-seconds", args->clip_seconds, "Length of each clip in seconds")->check(CLI::Range(10.0, 3600.0));
+  sub->add_option("--seed", args->seed, "Random seed (same seed, same files)")->check(mmrl::cli::any_seed());
+  sub->add_option("--minutes", args->minutes, "Total length in minutes")->check(mmrl::cli::in_range<double>(0.01, 600.0));
+  sub->add_option("--clip-seconds", args->clip_seconds, "Length of each clip in seconds")->check(mmrl::cli::in_range<double>(10.0, 3600.0));
   sub->callback([args] { run_synth(*args); });
 });
 

@@ -2,11 +2,11 @@
 // end the exported policy.onnx evaluated on the fixed episodes through the ONNX evaluator.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/onnx/onnx_controller.h"
 #include "native/onnx/onnx_export.h"
 #include "native/ppo/eval_report.h"
@@ -16,6 +16,7 @@
 #include "native/ppo/run_log.h"
 #include "native/ppo/task_env.h"
 #include "native/ppo/trainer.h"
+#include "shared/io/atomic_file.h"
 
 namespace {
 
@@ -37,6 +38,9 @@ void run_train(const TrainArgs& a) {
   if (a.resume && !a.init.empty()) throw std::runtime_error("--init starts a new run from another's policy; it does not go with --resume");
   if (!a.init.empty() && !fs::exists(a.init)) throw std::runtime_error("--init: no checkpoint at " + a.init);
   fs::create_directories(a.out);
+  // A write killed before its rename leaves "<file>.tmp": the file itself is intact, the temporary goes.
+  for (const auto& e : fs::directory_iterator(a.out))
+    if (e.is_regular_file() && e.path().extension() == ".tmp") fs::remove(e.path());
   const std::string checkpoint = a.out + "/checkpoint.pt";
   ppo::PpoConfig c;
   if (a.resume) {
@@ -58,7 +62,7 @@ void run_train(const TrainArgs& a) {
     if (a.no_curriculum) c.curriculum = false;
     ppo::validate(c);
   }
-  { std::ofstream(a.out + "/config.json") << ppo::to_json(c) << "\n"; }
+  io::write_file_atomic(a.out + "/config.json", ppo::to_json(c) + "\n");
 
   std::string db_file = a.db;
   if (a.resume && db_file.empty()) db_file = ppo::read_run_info(a.out).db_file;
@@ -81,6 +85,9 @@ void run_train(const TrainArgs& a) {
   ppo::Trainer trainer(c, ppo::make_task_batch(c.env, db, index, c.num_envs, {c.hit_reward, c.curriculum}));
   if (a.resume) trainer.load_checkpoint(checkpoint);
   if (!a.init.empty()) trainer.init_from(a.init);
+  // A new run is resumable from its first moment: a kill before the first iteration's checkpoint
+  // resumes from this one.
+  if (!a.resume) trainer.save_checkpoint(checkpoint);
   std::fprintf(stderr, "train %s: %s, obs %d, %d envs x %d steps, %lld steps total, seed %llu, %d threads, db %016llx\n",
                a.out.c_str(), c.env.c_str(), trainer.env().observation_size(), c.num_envs, c.rollout_steps,
                static_cast<long long>(c.total_steps), static_cast<unsigned long long>(c.seed), c.threads,
@@ -115,21 +122,21 @@ void run_train(const TrainArgs& a) {
   std::printf("wrote %s (%lld steps, %.1f s training)\n", policy_path.c_str(),
               static_cast<long long>(trainer.global_step()), trainer.wall_seconds());
   std::printf("%s", ppo::format_eval("policy.onnx", r).c_str());
-  std::ofstream(a.out + "/eval.json") << ppo::eval_json("policy.onnx", r) << "\n";
+  io::write_file_atomic(a.out + "/eval.json", ppo::eval_json("policy.onnx", r) + "\n");
 }
 
 mmrl::cli::Registrar reg("train", [](CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "Train a PPO policy (writes log.csv/jsonl, checkpoint.pt, policy.onnx)");
   a->env_opt = cmd->add_option("--env", a->env, "task: plane or obstacles")->capture_default_str();
-  a->steps_opt = cmd->add_option("--steps", a->steps, "total env steps (default: the config's)");
-  a->seed_opt = cmd->add_option("--seed", a->seed, "seed (default: the config's)");
+  a->steps_opt = cmd->add_option("--steps", a->steps, "total env steps (default: the config's)")->check(mmrl::cli::in_range<int64_t>(1, ppo::kMaxTotalSteps));
+  a->seed_opt = cmd->add_option("--seed", a->seed, "seed (default: the config's)")->check(mmrl::cli::any_seed());
   cmd->add_option("--out", a->out, "run directory, e.g. runs/NAME")->required();
   cmd->add_option("--config", a->config, "JSON config (default: built-in = configs/plane.json)")->check(CLI::ExistingFile);
   cmd->add_flag("--resume", a->resume, "continue from OUT/checkpoint.pt");
   cmd->add_option("--init", a->init,
                   "fine-tune: start from this checkpoint's policy, normalizer and level (a new run: fresh optimizer and schedules)");
-  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)");
+  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)")->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();

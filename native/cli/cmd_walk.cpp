@@ -9,6 +9,7 @@
 #include <string>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "shared/db/database_sources.h"
 #include "shared/matcher/matcher.h"
 #include "shared/matcher/spring.h"
@@ -128,10 +129,10 @@ mmrl::cli::Registrar reg("walk", [](CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("walk", "Run the matcher on a scripted walk (forward, left 90, right 180, stop)");
   cmd->add_option("--db", o->db_path, "database file (default: synthesize one)")->check(CLI::ExistingFile);
-  cmd->add_option("--minutes", o->minutes, "minutes to synthesize when no --db")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "synthesizer seed")->capture_default_str();
-  cmd->add_option("--speed", o->speed, "walking speed asked, m/s")->capture_default_str();
-  cmd->add_option("--search-interval", o->search_interval, "seconds between searches")->capture_default_str();
+  cmd->add_option("--minutes", o->minutes, "minutes to synthesize when no --db")->capture_default_str()->check(mmrl::cli::in_range<double>(0.05, 600.0));
+  cmd->add_option("--seed", o->seed, "synthesizer seed")->capture_default_str()->check(mmrl::cli::any_seed());
+  cmd->add_option("--speed", o->speed, "walking speed asked, m/s")->capture_default_str()->check(mmrl::cli::in_range<float>(0.0f, 10.0f));
+  cmd->add_option("--search-interval", o->search_interval, "seconds between searches")->capture_default_str()->check(mmrl::cli::in_range<float>(0.01f, 10.0f));
   cmd->add_flag("--fast", o->fast, "fast path (root + frame only, no pose)");
   cmd->callback([o] { run(*o); });
 });

@@ -2,10 +2,15 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <onnx/checker.h>
 #include <onnx/onnx_pb.h>
+
+#include "native/onnx/onnx_policy.h"
+#include "native/onnx/weights_checksum.h"
+#include "shared/io/atomic_file.h"
 
 namespace mmrl::onnx_policy {
 namespace {
@@ -160,14 +165,18 @@ void export_onnx(const PolicyWeights& weights, const std::string& path) {
   build_model(weights, model);
   std::string bytes;
   if (!model.SerializeToString(&bytes)) throw std::runtime_error("export: cannot serialize the model");
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("export: cannot write " + path);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error("export: cannot write " + path);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("export: cannot write " + path);
+  io::write_file_atomic(path, stamp_weights_checksum(std::move(bytes)));
+}
+
+void restamp_onnx(const std::string& in_path, const std::string& out_path) {
+  std::ifstream in(in_path, std::ios::binary);
+  if (!in) throw std::runtime_error("export: cannot open " + in_path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string bytes = ss.str();
+  OnnxPolicy::from_bytes(bytes, in_path, false);  // loads, and a checksum already there must match
+  if (stored_weights_checksum(bytes).empty()) bytes = stamp_weights_checksum(std::move(bytes));
+  io::write_file_atomic(out_path, bytes);
 }
 
 }  // namespace mmrl::onnx_policy

@@ -11,6 +11,7 @@
 #include <onnx/checker.h>
 #include <onnx/onnx_pb.h>
 
+#include "native/onnx/weights_checksum.h"
 #include "shared/env/env.h"
 
 namespace mmrl::onnx_policy {
@@ -23,6 +24,8 @@ using MapC = Eigen::Map<const Mat>;
 Tensor read_initializer(const ::onnx::TensorProto& t, const std::string& what) {
   if (t.data_type() != ::onnx::TensorProto::FLOAT)
     throw std::runtime_error(what + ": initializer '" + t.name() + "' is not float");
+  for (int64_t d : t.dims())
+    if (d < 0 || d > (1 << 24)) throw std::runtime_error(what + ": initializer '" + t.name() + "' has a dimension of " + std::to_string(d));
   Tensor out;
   if (t.dims_size() == 1) out.rows = 1, out.cols = static_cast<int>(t.dims(0));
   else if (t.dims_size() == 2) out.rows = static_cast<int>(t.dims(0)), out.cols = static_cast<int>(t.dims(1));
@@ -51,7 +54,9 @@ int fixed_feature_dim(const ::onnx::ValueInfoProto& v, const std::string& what) 
   const auto& shape = type.tensor_type().shape();
   if (shape.dim_size() != 2 || !shape.dim(1).has_dim_value())
     throw std::runtime_error(what + ": '" + v.name() + "' is not [N, k]");
-  return static_cast<int>(shape.dim(1).dim_value());
+  const int64_t k = shape.dim(1).dim_value();
+  if (k < 1 || k > 65536) throw std::runtime_error(what + ": '" + v.name() + "' has " + std::to_string(k) + " features (1..65536)");
+  return static_cast<int>(k);
 }
 
 // Elementwise op with row / scalar broadcasting of b onto a (or a onto b).
@@ -98,18 +103,20 @@ const std::string& prop(const std::map<std::string, std::string>& props, const s
 
 }  // namespace
 
-OnnxPolicy OnnxPolicy::load(const std::string& path) {
+OnnxPolicy OnnxPolicy::load(const std::string& path, bool require_checksum) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open policy " + path);
   std::stringstream ss;
   ss << in.rdbuf();
-  return from_bytes(ss.str(), path);
+  return from_bytes(ss.str(), path, require_checksum);
 }
 
-OnnxPolicy OnnxPolicy::from_bytes(const std::string& bytes, const std::string& what) {
+OnnxPolicy OnnxPolicy::from_bytes(const std::string& bytes, const std::string& what, bool require_checksum) {
   ::onnx::ModelProto model;
   if (bytes.empty() || !model.ParseFromString(bytes))
     throw std::runtime_error(what + ": not a valid ONNX file (protobuf parse failed)");
+  // Damaged weights are often still a valid model: only the checksum tells them apart.
+  if (require_checksum || !stored_weights_checksum(bytes).empty()) verify_weights_checksum(bytes, what);
   try {
     ::onnx::checker::check_model(model);
   } catch (const std::exception& e) {

@@ -13,10 +13,11 @@ namespace mmrl::onnx_policy {
 
 class OnnxPolicy {
  public:
-  // Throws (message says which): unreadable/corrupt file, checker failure, unsupported op,
-  // missing metadata, shapes that do not give [N, 12].
-  static OnnxPolicy load(const std::string& path);
-  static OnnxPolicy from_bytes(const std::string& bytes, const std::string& what = "model");
+  // Throws (message says which): unreadable/corrupt file, weights that do not match their checksum
+  // (weights_checksum.h; a file without one only when require_checksum is false, to re-export it),
+  // checker failure, unsupported op, missing metadata, shapes that do not give [N, 12].
+  static OnnxPolicy load(const std::string& path, bool require_checksum = true);
+  static OnnxPolicy from_bytes(const std::string& bytes, const std::string& what = "model", bool require_checksum = true);
 
   void run(const float* obs, int n, float* actions) const;  // n x obs_size -> n x action_size
   int observation_size() const { return obs_size_; }

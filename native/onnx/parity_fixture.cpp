@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "native/onnx/onnx_policy.h"
+#include "shared/io/atomic_file.h"
 
 namespace mmrl::onnx_policy {
 
@@ -33,9 +34,7 @@ void write_parity_fixture(const OnnxPolicy& policy, const std::string& policy_pa
   j["tolerance"] = 1e-4;
   j["observations"] = obs;  // flat, row-major count x observation_size
   j["actions"] = actions;   // flat, row-major count x action_size
-  std::ofstream out(out_path);
-  if (!out) throw std::runtime_error("parity fixture: cannot write " + out_path);
-  out << j.dump() << "\n";
+  io::write_file_atomic(out_path, j.dump() + "\n");
 }
 
 }  // namespace mmrl::onnx_policy

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -34,8 +36,28 @@ void for_each_field(Config& c, F&& f) {
   f("teacher_ranking", c.teacher_ranking); f("teacher_temperature", c.teacher_temperature);
 }
 
+// Whether the JSON number fits integer type T (nlohmann would wrap or clamp it, UB for floats).
+template <class T>
+bool fits_integer(const json& j) {
+  using L = std::numeric_limits<T>;
+  if (j.is_number_unsigned()) return j.get<uint64_t>() <= static_cast<uint64_t>(L::max());
+  if (j.is_number_integer()) {
+    const int64_t v = j.get<int64_t>();
+    return v >= static_cast<int64_t>(L::min()) && (v < 0 || static_cast<uint64_t>(v) <= static_cast<uint64_t>(L::max()));
+  }
+  const double d = j.get<double>();  // 1e6 is a whole number too; 2^63 and beyond are not an int64
+  return std::isfinite(d) && d == std::floor(d) && d >= static_cast<double>(L::min()) &&
+         d < 2.0 * (static_cast<double>(L::max() / 2 + 1));
+}
+
 template <class T>
 void read_value(const json& j, const std::string& key, T& out) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (j.is_number() && !fits_integer<T>(j))
+      throw std::runtime_error("config: key '" + key + "' = " + j.dump() + " is not a whole number in " +
+                               std::to_string(+std::numeric_limits<T>::min()) + ".." +
+                               std::to_string(+std::numeric_limits<T>::max()));
+  }
   try {
     out = j.get<T>();
   } catch (const std::exception&) {
@@ -126,6 +148,21 @@ void validate(const PpoConfig& c) {
   need(c.num_envs > 0, "num_envs must be > 0");
   need(c.rollout_steps > 0, "rollout_steps must be > 0");
   need(c.total_steps > 0, "total_steps must be > 0");
+  // Upper bounds and finiteness: what a run can hold in memory and time.
+  need(c.total_steps <= kMaxTotalSteps, "total_steps must be at most 1e10");
+  need(c.threads >= 1 && c.threads <= kMaxThreads, "threads must be in 1..64");
+  need(c.num_envs <= 4096 && c.rollout_steps <= 100000 && batch_size(c) <= 10'000'000,
+       "num_envs must be at most 4096, rollout_steps at most 100000 and num_envs*rollout_steps at most 1e7");
+  need(c.hidden <= 4096, "hidden must be at most 4096");
+  need(std::isfinite(c.init_log_std) && c.init_log_std >= -20 && c.init_log_std <= 2, "init_log_std must be in -20..2");
+  need(std::isfinite(c.learning_rate) && c.learning_rate <= 1, "learning_rate must be at most 1");
+  need(c.update_epochs <= 1000, "update_epochs must be at most 1000");
+  need(std::isfinite(c.obs_clip) && std::isfinite(c.clip_coef) && c.clip_coef >= 0 && std::isfinite(c.ent_coef) &&
+           std::isfinite(c.vf_coef) && c.vf_coef >= 0 && std::isfinite(c.max_grad_norm) && c.max_grad_norm >= 0 &&
+           std::isfinite(c.target_kl) && c.target_kl >= 0,
+       "obs_clip, clip_coef, ent_coef, vf_coef, max_grad_norm and target_kl must be finite (and the coefficients >= 0)");
+  need(c.eval_episodes <= 100000, "eval_episodes must be at most 100000");
+  need(c.checkpoint_every >= 0 && c.checkpoint_every <= 1000000, "checkpoint_every must be in 0..1000000");
   need(c.hidden > 0, "hidden must be > 0");
   need(c.final_std >= 0 && std::isfinite(c.final_std), "final_std must be >= 0 (0: the std is learned)");
   need(c.mixture >= 1 && c.mixture <= 16, "mixture must be in 1..16");

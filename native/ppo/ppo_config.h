@@ -6,6 +6,10 @@
 
 namespace mmrl::ppo {
 
+// Upper bounds of the numeric keys and options: a thread count or a run length beyond them is refused.
+constexpr int kMaxThreads = 64;
+constexpr int64_t kMaxTotalSteps = 10'000'000'000;
+
 struct PpoConfig {
   // Task and run.
   std::string env = "plane";

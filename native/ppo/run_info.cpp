@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shared/io/atomic_file.h"
+
 namespace mmrl::ppo {
 
 void write_run_info(const std::string& run_dir, const RunInfo& info) {
@@ -13,9 +15,7 @@ void write_run_info(const std::string& run_dir, const RunInfo& info) {
                             {"db_file", info.db_file},
                             {"database_id", std::to_string(info.database_id)},
                             {"command_line", info.command_line}};
-  std::ofstream out(run_dir + "/run.json");
-  if (!out) throw std::runtime_error("cannot write " + run_dir + "/run.json");
-  out << j.dump(2) << "\n";
+  io::write_file_atomic(run_dir + "/run.json", j.dump(2) + "\n");
 }
 
 RunInfo read_run_info(const std::string& run_dir) {

@@ -1,6 +1,8 @@
 #include "native/ppo/run_log.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -41,41 +43,64 @@ std::string to_json_line(const IterationStats& s) {
   return j.dump();
 }
 
+namespace {
+
+// A record the trainer wrote whole: csv rows have every column, jsonl rows parse. A kill can tear the
+// last line; such a line is dropped, never half-kept.
+bool whole_csv_row(const std::string& line, int* iteration) {
+  size_t commas = 0;
+  for (char ch : line) commas += ch == ',';
+  static const size_t columns = [] {
+    size_t n = 1;
+    for (const char* p = RunLog::csv_header(); *p; ++p) n += *p == ',';
+    return n;
+  }();
+  if (line.empty() || commas + 1 != columns) return false;
+  char* end = nullptr;
+  const long it = std::strtol(line.c_str(), &end, 10);
+  if (end == line.c_str() || *end != ',') return false;
+  *iteration = static_cast<int>(it);
+  return true;
+}
+
+bool whole_json_row(const std::string& line, int* iteration) {
+  try {
+    *iteration = nlohmann::json::parse(line).at("iteration").get<int>();
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string kept_records(const std::string& path, int keep_iterations, bool csv) {
+  std::ifstream in(path);
+  std::string line, out = csv ? std::string(RunLog::csv_header()) + "\n" : std::string();
+  if (csv) std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    int it = 0;
+    if ((csv ? whole_csv_row(line, &it) : whole_json_row(line, &it)) && it <= keep_iterations) out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 RunLog::RunLog(const std::string& run_dir, int keep_iterations) {
   const std::string csv_path = run_dir + "/log.csv", jsonl_path = run_dir + "/log.jsonl";
-  std::vector<std::string> keep_csv, keep_jsonl;
-  if (keep_iterations >= 0) {
-    // Rows are in iteration order; keep those the checkpoint already covers.
-    std::ifstream csv_in(csv_path), jsonl_in(jsonl_path);
-    std::string line;
-    std::getline(csv_in, line);  // header
-    while (std::getline(csv_in, line)) {
-      if (std::atoi(line.c_str()) <= keep_iterations && !line.empty()) keep_csv.push_back(line);
-    }
-    while (std::getline(jsonl_in, line)) {
-      try {
-        if (!line.empty() && nlohmann::json::parse(line).at("iteration").get<int>() <= keep_iterations)
-          keep_jsonl.push_back(line);
-      } catch (const std::exception&) {
-        // a torn last line from an interrupted run: dropped
-      }
-    }
-  }
-  csv_.open(csv_path, std::ios::trunc);
-  jsonl_.open(jsonl_path, std::ios::trunc);
-  if (!csv_ || !jsonl_) throw std::runtime_error("cannot write logs in " + run_dir);
-  csv_ << csv_header() << "\n";
-  for (const auto& l : keep_csv) csv_ << l << "\n";
-  for (const auto& l : keep_jsonl) jsonl_ << l << "\n";
-  csv_.flush();
-  jsonl_.flush();
+  // Rows are in iteration order; a resume keeps those the checkpoint covers. The kept rows replace the
+  // files atomically: a kill during this rewrite leaves the old files, never truncated ones.
+  const std::string csv = keep_iterations >= 0 ? kept_records(csv_path, keep_iterations, true)
+                                               : std::string(csv_header()) + "\n";
+  const std::string jsonl = keep_iterations >= 0 ? kept_records(jsonl_path, keep_iterations, false) : std::string();
+  io::write_file_atomic(csv_path, csv);
+  io::write_file_atomic(jsonl_path, jsonl);
+  csv_ = io::AppendFile(csv_path);
+  jsonl_ = io::AppendFile(jsonl_path);
 }
 
 void RunLog::append(const IterationStats& s) {
-  csv_ << csv_line(s) << "\n";
-  jsonl_ << to_json_line(s) << "\n";
-  csv_.flush();
-  jsonl_.flush();
+  csv_.append(csv_line(s) + "\n");
+  jsonl_.append(to_json_line(s) + "\n");
 }
 
 }  // namespace mmrl::ppo

@@ -1,10 +1,11 @@
 #pragma once
 // Per-iteration training log of a run directory: log.csv (for gnuplot) and log.jsonl
-// (one JSON object per line). On resume, lines past the checkpoint's iteration are dropped.
-#include <fstream>
+// (one JSON object per line). On resume, lines past the checkpoint's iteration (and a line torn by
+// a kill) are dropped; each record is appended with one write.
 #include <string>
 
 #include "native/ppo/trainer.h"
+#include "shared/io/atomic_file.h"
 
 namespace mmrl::ppo {
 
@@ -17,7 +18,7 @@ class RunLog {
   static const char* csv_header();
 
  private:
-  std::ofstream csv_, jsonl_;
+  io::AppendFile csv_, jsonl_;
 };
 
 std::string to_json_line(const IterationStats& s);

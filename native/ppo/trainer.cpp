@@ -15,6 +15,7 @@
 #include "native/ppo/gae.h"
 #include "native/ppo/ppo_loss.h"
 #include "native/ppo/teacher.h"
+#include "shared/io/atomic_file.h"
 
 namespace mmrl::ppo {
 namespace {
@@ -581,10 +582,10 @@ void Trainer::save_checkpoint(const std::string& path) const {
     archive.write("agg_u", as_tensor(const_cast<float*>(m.agg_u.data()), {m.agg_rows, Impl::A}).clone());
     archive.write("agg_next", torch::tensor(m.agg_next));
   }
-  // Write then rename, so an interrupted save never leaves a half checkpoint behind.
-  const std::string tmp = path + ".tmp";
-  archive.save_to(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write checkpoint " + path);
+  // Write then rename (io::write_file_atomic), so an interrupted save never leaves a half checkpoint behind.
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  io::write_file_atomic(path, bytes.str());
 }
 
 PpoConfig Trainer::checkpoint_config(const std::string& path) {

@@ -32,6 +32,13 @@ struct BvhDocument {
   double value(int frame, int channel) const { return data[static_cast<size_t>(frame) * channel_count + channel]; }
 };
 
+// Bounds every input is held to, so a hostile or careless file is refused before it allocates:
+// rates from 1 to 10,000 frames per second, and at most kMaxClipFrames frames or kMaxClipJointFrames
+// (frames x joints, ~1 GB of pose arrays) per clip after resampling.
+constexpr double kMinFrameTime = 1e-4, kMaxFrameTime = 1.0;  // seconds
+constexpr long kMaxClipFrames = 1000000;                      // 4.6 hours at 60 fps
+constexpr long kMaxClipJointFrames = 1L << 25;
+
 // Thrown for malformed input; what() reads "file:line: expected X, found Y".
 struct BvhError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -46,8 +46,10 @@ ImportedClip import_bvh(const BvhDocument& doc, const std::string& name, const I
   validate_bvh(doc, name);
   if (options.scale < 0.0 || !std::isfinite(options.scale))
     throw std::invalid_argument(name + ": import scale must be positive (or 0 to infer)");
-  if (options.target_fps < 0.0 || !std::isfinite(options.target_fps))
-    throw std::invalid_argument(name + ": target fps must be positive (or 0 to keep the file's rate)");
+  if (!(options.target_fps == 0.0 || (options.target_fps >= 1.0 && options.target_fps <= 1.0 / kMinFrameTime)))
+    throw std::invalid_argument(name + ": target fps must be in 1..10000 (or 0 to keep the file's rate)");
+  if (!(options.scale <= 1e6))
+    throw std::invalid_argument(name + ": import scale must be at most 1e6 (file units -> metres)");
 
   ImportedClip out;
   ImportReport& rep = out.report;

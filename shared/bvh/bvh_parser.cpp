@@ -1,5 +1,6 @@
 #include "shared/bvh/bvh_parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -73,6 +74,8 @@ class Lexer {
     t.text = text_.substr(start, pos_ - start);
     return t;
   }
+
+  size_t remaining_bytes() const { return text_.size() - pos_; }
 
   Token peek() {
     size_t p = pos_;
@@ -292,12 +295,16 @@ class Parser {
     Token ft = lex_.peek();
     double frame_time = lex_.number("a frame time after 'Frame Time:'");
     if (!(frame_time > 0.0)) lex_.fail(ft.line, "a positive frame time", ft);
+    if (frame_time < kMinFrameTime || frame_time > kMaxFrameTime)
+      lex_.fail(ft.line, "a frame time of 0.0001..1 s (10000..1 frames per second)", ft);
     doc_.frames = static_cast<int>(frames);
     doc_.frame_time = frame_time;
 
     const size_t total = static_cast<size_t>(frames) * static_cast<size_t>(doc_.channel_count);
-    doc_.data.resize(total);
     const int C = doc_.channel_count;
+    // Every number takes at least two bytes ("0 "): memory grows with what the file holds, never with
+    // what its header announces.
+    doc_.data.reserve(std::min(total, lex_.remaining_bytes() / 2 + 1));
     for (size_t i = 0; i < total; ++i) {
       Token v = lex_.next();
       const size_t f = i / C, c = i % C;
@@ -317,7 +324,7 @@ class Parser {
         what << "a finite number (frame " << f << ", channel " << c << ")";
         lex_.fail(v.line, what.str(), v);
       }
-      doc_.data[i] = x;
+      doc_.data.push_back(x);
     }
     Token extra = lex_.next();
     if (!extra.eof()) {

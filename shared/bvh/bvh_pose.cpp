@@ -34,7 +34,12 @@ void validate_bvh(const BvhDocument& doc, const std::string& name) {
   }
   if (roots != 1) fail("expected one ROOT hierarchy, found " + std::to_string(roots));
   if (doc.frames <= 0) fail("expected at least one frame, found " + std::to_string(doc.frames));
-  if (!(doc.frame_time > 0.0)) fail("expected a positive frame time");
+  if (doc.frames > kMaxClipFrames || static_cast<double>(doc.frames) * doc.joints.size() > kMaxClipJointFrames)
+    fail(std::to_string(doc.frames) + " frames x " + std::to_string(doc.joints.size()) +
+         " joints is more than a clip may hold (" + std::to_string(kMaxClipFrames) + " frames, " +
+         std::to_string(kMaxClipJointFrames) + " frames x joints)");
+  if (!(doc.frame_time >= kMinFrameTime && doc.frame_time <= kMaxFrameTime))
+    fail("frame time " + std::to_string(doc.frame_time) + " s is outside 0.0001..1 s (10000..1 frames per second)");
   if (doc.data.size() != static_cast<size_t>(doc.frames) * doc.channel_count)
     fail("expected " + std::to_string(static_cast<size_t>(doc.frames) * doc.channel_count) + " values, found " +
          std::to_string(doc.data.size()));

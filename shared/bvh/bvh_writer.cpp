@@ -1,8 +1,9 @@
 #include "shared/bvh/bvh_writer.h"
 
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
+
+#include "shared/io/atomic_file.h"
 
 namespace mmrl {
 
@@ -93,11 +94,7 @@ std::string write_bvh(const BvhDocument& doc) {
 }
 
 void save_bvh_file(const std::string& path, const BvhDocument& doc) {
-  std::string text = write_bvh(doc);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << text;
-  if (!out) throw std::runtime_error(path + ": write failed");
+  io::write_file_atomic(path, write_bvh(doc));
 }
 
 }  // namespace mmrl

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "shared/anim/quat.h"
+#include "shared/bvh/bvh_document.h"
 
 namespace mmrl {
 
@@ -15,13 +16,19 @@ Clip resample_clip(const Clip& clip, int joints, double target_fps) {
   if (clip.positions.size() != clip.frames * J || clip.rotations.size() != clip.frames * J)
     throw std::invalid_argument("resample_clip: clip '" + clip.name + "' arrays do not match frames x joints");
   const double ratio = clip.fps / target_fps;  // source frames per output frame
-  const int out_frames = static_cast<int>(std::lround((clip.frames - 1) / ratio)) + 1;
+  const double want = std::round((clip.frames - 1) / ratio) + 1;
+  if (!std::isfinite(ratio) || !(ratio > 0.0) || !(want <= kMaxClipFrames) || want * J > kMaxClipJointFrames)
+    throw std::invalid_argument("resample_clip: clip '" + clip.name + "' would have " + std::to_string(want) +
+                                " frames at " + std::to_string(target_fps) + " fps (at most " +
+                                std::to_string(kMaxClipFrames) + " frames, " + std::to_string(kMaxClipJointFrames) +
+                                " frames x joints)");
+  const int out_frames = static_cast<int>(want);
   Clip out;
   out.name = clip.name;
   out.fps = static_cast<float>(target_fps);
   out.frames = out_frames;
-  out.positions.resize(out_frames * J);
-  out.rotations.resize(out_frames * J);
+  out.positions.resize(static_cast<size_t>(out_frames) * J);
+  out.rotations.resize(static_cast<size_t>(out_frames) * J);
   for (int i = 0; i < out_frames; ++i) {
     double src = std::min(i * ratio, static_cast<double>(clip.frames - 1));
     int a = static_cast<int>(std::floor(src));

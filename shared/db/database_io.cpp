@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "shared/db/binary_io.h"
+#include "shared/db/database_check.h"
 #include "shared/db/database_payload.h"
+#include "shared/io/atomic_file.h"
 
 namespace mmrl {
 
@@ -170,6 +172,11 @@ Database parse_database_payload(const uint8_t* bytes, size_t size) {
     if (s > 1) bad("searchable flags must be 0 or 1");
   }
   if (r.remaining() != 0) bad(std::to_string(r.remaining()) + " unexpected bytes after the payload's fields");
+  try {
+    check_database_values(db);
+  } catch (const std::runtime_error& e) {
+    bad(e.what());
+  }
   return db;
 }
 
@@ -221,11 +228,8 @@ Database deserialize_database(const uint8_t* bytes, size_t size) {
 }
 
 void save_database(const std::string& path, const Database& db) {
-  std::vector<uint8_t> bytes = serialize_database(db);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("save_database: cannot open '" + path + "' for writing");
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error("save_database: writing '" + path + "' failed");
+  const std::vector<uint8_t> bytes = serialize_database(db);
+  io::write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Database load_database(const std::string& path) {

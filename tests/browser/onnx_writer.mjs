@@ -1,5 +1,8 @@
 // Writes a tiny ONNX model (protobuf, by hand: no extra dependency) for tests: a linear policy
-// action = obs · W + b, input "obs" [batch, obsSize], output "action" [batch, 12].
+// action = obs · W + b, input "obs" [batch, obsSize], output "action" [batch, 12], stamped with its
+// weights checksum as the exporter does (checksum: 'omit' leaves it out, for the error tests).
+import { fnv1a64Hex, WEIGHTS_CHECKSUM_KEY } from '../../web/src/onnx_checksum.js';
+
 const varint = (n) => { const out = []; let v = BigInt(n); do { let b = Number(v & 0x7fn); v >>= 7n; if (v) b |= 0x80; out.push(b); } while (v); return out; };
 const key = (field, wire) => varint((field << 3) | wire);
 const bytesField = (field, bytes) => [...key(field, 2), ...varint(bytes.length), ...bytes];
@@ -20,7 +23,7 @@ function node(op, inputs, outputs, name) {
 }
 
 // weights: Float32 obsSize*12 (row-major [obs][action]); bias: 12.
-export function linearPolicyOnnx(obsSize, weights, bias) {
+export function linearPolicyOnnx(obsSize, weights, bias, { checksum = 'stamp' } = {}) {
   const graph = [
     ...bytesField(1, node('Gemm', ['obs', 'W', 'b'], ['action'], 'policy')),
     ...strField(2, 'test_policy'),
@@ -31,5 +34,9 @@ export function linearPolicyOnnx(obsSize, weights, bias) {
   ];
   const model = [...intField(1, 8), ...strField(2, 'mmrl-tests'), ...bytesField(7, graph),
     ...bytesField(8, [...strField(1, ''), ...intField(2, 13)])];
+  if (checksum === 'stamp') {
+    const sum = `fnv1a64:${fnv1a64Hex(Uint8Array.from(graph))}`;
+    model.push(...bytesField(14, [...strField(1, WEIGHTS_CHECKSUM_KEY), ...strField(2, sum)]));
+  }
   return Buffer.from(model);
 }

@@ -49,6 +49,10 @@ const std::map<std::string, Expected>& corpus() {
       {"unclosed_end_site.bvh", {20, "expected JOINT, End Site or '}' closing 'Hips', found 'MOTION'"}},
       {"unknown_channel.bvh", {9, "expected 3 channel names (Xposition..Zrotation) for 'LeftUpLeg', channel 2, found 'Xrotaton'"}},
       {"zero_frame_time.bvh", {23, "expected a positive frame time, found '0'"}},
+      // Bounds (fuzzing): rates outside 1..10000 fps, and a frame count the file does not hold.
+      {"tiny_frame_time.bvh", {23, "expected a frame time of 0.0001..1 s (10000..1 frames per second), found '1e-40'"}},
+      {"huge_frame_time.bvh", {23, "expected a frame time of 0.0001..1 s (10000..1 frames per second), found '1e6'"}},
+      {"announced_frames_missing.bvh", {26, "expected 100000000 frames x 12 channels = 1200000000 numbers, found only 24"}},
   };
   return m;
 }

@@ -34,7 +34,7 @@ std::vector<std::string> bvh_files(const std::string& dir) {
 bool have_mocap() {
   struct stat st;
   if (stat(test::mocap_dir().c_str(), &st) != 0) {
-    WARN("real mocap folder " << test::mocap_dir() << " is absent: real-data checks skipped");
+    test::skip("real mocap folder " + test::mocap_dir() + " is absent");
     return false;
   }
   return true;

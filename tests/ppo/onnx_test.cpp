@@ -139,14 +139,15 @@ TEST_CASE("corrupt or mismatched ONNX files are refused with a reason", "[onnx]"
   model.clear_metadata_props();
   std::string bare;
   model.SerializeToString(&bare);
-  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(bare), Catch::Contains("missing metadata"));
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(bare), Catch::Contains("no weights_checksum"));
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(bare, "model", false), Catch::Contains("missing metadata"));
 
   // Unsupported ops are named.
   onnx_policy::build_model(w, model);
   model.mutable_graph()->mutable_node(2)->set_op_type("Softmax");
   std::string softmax;
   model.SerializeToString(&softmax);
-  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(softmax), Catch::Contains("Softmax"));
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(softmax, "model", false), Catch::Contains("Softmax"));
 }
 
 TEST_CASE("parity fixture holds observations and the evaluator's actions", "[onnx]") {

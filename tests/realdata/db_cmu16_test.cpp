@@ -63,7 +63,7 @@ int clip_index(const Database& db, const std::string& name) {
 
 TEST_CASE("cmu16 database builds, mirrored, and reports its figures", "[realdata][db]") {
   if (!have_cmu16()) {
-    WARN("no real mocap at " << cmu16_dir() << "; skipping");
+    test::skip("no real mocap at " + cmu16_dir());
     return;
   }
   const Database& db = cmu16_db();
@@ -89,7 +89,7 @@ TEST_CASE("cmu16 database builds, mirrored, and reports its figures", "[realdata
 
 TEST_CASE("cmu16 walks move at walking speed", "[realdata][db]") {
   if (!have_cmu16()) {
-    WARN("no real mocap at " << cmu16_dir() << "; skipping");
+    test::skip("no real mocap at " + cmu16_dir());
     return;
   }
   const Database& db = cmu16_db();
@@ -110,7 +110,7 @@ TEST_CASE("cmu16 walks move at walking speed", "[realdata][db]") {
 
 TEST_CASE("cmu16 90-degree turns turn the root heading by about 90 degrees", "[realdata][db]") {
   if (!have_cmu16()) {
-    WARN("no real mocap at " << cmu16_dir() << "; skipping");
+    test::skip("no real mocap at " + cmu16_dir());
     return;
   }
   const Database& db = cmu16_db();
@@ -133,7 +133,7 @@ TEST_CASE("cmu16 90-degree turns turn the root heading by about 90 degrees", "[r
 
 TEST_CASE("cmu16 walks alternate their feet", "[realdata][db]") {
   if (!have_cmu16()) {
-    WARN("no real mocap at " << cmu16_dir() << "; skipping");
+    test::skip("no real mocap at " + cmu16_dir());
     return;
   }
   const Database& db = cmu16_db();

@@ -46,6 +46,7 @@ async function start() {
 
   const M = await loadCore(params, base);
   hook.timings.coreMs = performance.now() - t0;
+  hook.wasmMemoryBytes = () => M.HEAPU8?.buffer.byteLength ?? 0;  // the soak test watches it grow
   ui.loading('Building the motion database…');
   await new Promise((r) => setTimeout(r, 0));  // let the message paint
   const t1 = performance.now();

@@ -3,6 +3,7 @@
 import * as ort from 'onnxruntime-web/wasm';
 import ortMjs from 'onnxruntime-web/ort-wasm-simd-threaded.mjs?url';
 import ortWasm from 'onnxruntime-web/ort-wasm-simd-threaded.wasm?url';
+import { verifyWeightsChecksum } from './onnx_checksum.js';
 
 let configured = false;
 function configure(base) {
@@ -49,6 +50,11 @@ export async function loadPolicy(url, obsSize, base = document.baseURI) {
     bytes = new Uint8Array(await res.arrayBuffer());
   } catch (e) {
     throw new Error(`policy ${url} could not be downloaded (${e.message})`);
+  }
+  try {
+    verifyWeightsChecksum(bytes, `policy ${url}`);
+  } catch (e) {
+    throw new Error(`${e.message}; not loaded`);
   }
   let session;
   try {
