@@ -21,17 +21,22 @@ for t in "${targets[@]}"; do
   bin=build/fuzz/tests/fuzz/fuzz_$t
   [ -x "$bin" ] || { echo "fuzz: $bin is missing (run scripts/build-fuzz.sh)"; failed=1; continue; }
   seeds=tests/fuzz/corpus/$t work=build/fuzz/corpus/$t crashes=build/fuzz/crashes/$t
+  extra=()  # seeds kept elsewhere in the tree: the parser's broken-file corpus, the shipped configs
+  case "$t" in
+    bvh) extra=(tests/bvh/corpus) ;;
+    config) extra=(configs) ;;
+  esac
   mkdir -p "$work" "$crashes"
   log=build/fuzz/fuzz_$t.log
   dict=tests/fuzz/$t.dict; dict_arg=(); [ -f "$dict" ] && dict_arg=(-dict="$dict")
-  "$bin" "$work" "$seeds" "${dict_arg[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$bin" "$work" "$seeds" "${extra[@]}" "${dict_arg[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" > "$log" 2>&1
   rc=$?
   runs=$(grep -E "^stat::number_of_executed_units:" "$log" | awk '{print $2}')
   cov=$(grep -E "#[0-9]+.*(DONE|pulse|NEW|REDUCE)" "$log" | tail -1 | grep -oE "cov: [0-9]+" | awk '{print $2}')
   if [ $rc -eq 0 ]; then
-    printf "fuzz %-9s %9s executions in %s s, coverage %s, corpus %s files, no crash\n" "$t" "${runs:-?}" "$seconds" "${cov:-?}" \
-      "$(ls "$work" "$seeds" | wc -l)"
+    printf "fuzz %-9s %9s executions in %s s, coverage %s, %s inputs in its working corpus, no crash\n" "$t" "${runs:-?}" "$seconds" "${cov:-?}" \
+      "$(ls "$work" | wc -l)"
   else
     failed=1
     printf "fuzz %-9s FAILED after %s executions (see %s; inputs in %s):\n" "$t" "${runs:-?}" "$log" "$crashes"

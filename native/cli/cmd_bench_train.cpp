@@ -29,13 +29,13 @@ namespace {
 using namespace mmrl;
 
 struct BenchArgs {
-  int seeds = 3, eval_every = 1, threads = 2;
+  int seeds = 3, eval_every = 1, threads = 2, torch_threads = 1;
   std::string load = "both";
   int64_t steps = 0;
   bool full = false;
   std::string config, db, cache = "runs/.cache";
   std::vector<std::string> sets;
-  CLI::Option* threads_opt = nullptr;
+  CLI::Option *threads_opt = nullptr, *torch_threads_opt = nullptr;
 };
 
 double median(std::vector<double> v) {
@@ -151,6 +151,7 @@ void run_bench(const BenchArgs& a) {
   if (!a.config.empty()) base = ppo::load_config(a.config);
   if (a.steps > 0) base.total_steps = a.steps;
   if (a.threads_opt->count()) base.threads = a.threads;
+  if (a.torch_threads_opt->count()) base.torch_threads = a.torch_threads;
   for (const auto& s : a.sets) ppo::apply_override(base, s);
   if (a.load != "both" && a.load != "idle" && a.load != "loaded")
     throw std::runtime_error("bench train: --load must be both, idle or loaded");
@@ -160,8 +161,8 @@ void run_bench(const BenchArgs& a) {
   const SearchIndex index(db);
   std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
-  std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it\n",
-              base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
+  std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d torch threads, budget %lld steps, eval %d episodes every %d it\n",
+              base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.torch_threads,
               static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every);
 
   // Idle, then with every other core busy (as when a build runs beside the training).
@@ -176,8 +177,9 @@ void run_bench(const BenchArgs& a) {
     BusyCores load(busy);
     loaded_line = summary(bench_seeds(base, a, db, index), a.seeds);
   }
-  if (!idle_line.empty()) std::printf("idle   (%d threads): %s\n", base.threads, idle_line.c_str());
-  if (!loaded_line.empty()) std::printf("loaded (%d threads, %d busy core(s)): %s\n", base.threads, busy, loaded_line.c_str());
+  if (!idle_line.empty()) std::printf("idle   (%d torch threads): %s\n", base.torch_threads, idle_line.c_str());
+  if (!loaded_line.empty())
+    std::printf("loaded (%d torch threads, %d busy core(s)): %s\n", base.torch_threads, busy, loaded_line.c_str());
 
   auto batch = ppo::make_task_batch(base.env, db, index, base.num_envs);
   std::printf("env-only throughput: %.0f steps/s (%d envs, random actions)\n",
@@ -193,7 +195,10 @@ mmrl::cli::Registrar reg("bench_train", [](CLI::App& app) {
   CLI::App* cmd = bench->add_subcommand("train", "Steps and seconds until PPO solves all fixed plane episodes");
   cmd->add_option("--seeds", a->seeds, "seeds (config seed, +1, ...)")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100));
   cmd->add_option("--steps", a->steps, "step budget per seed (default: the config's)")->check(mmrl::cli::in_range<int64_t>(1, ppo::kMaxTotalSteps));
-  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)")->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  a->threads_opt = cmd->add_option("--threads", a->threads, "teacher worker threads (default: the config's)")
+                       ->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  a->torch_threads_opt = cmd->add_option("--torch-threads", a->torch_threads, "torch threads (default: the config's)")
+                             ->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--eval-every", a->eval_every, "iterations between evaluations")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000000));
   cmd->add_flag("--full", a->full, "keep training after 100% (default: stop at the first)");
   cmd->add_option("--load", a->load, "both: idle, then with the other cores busy; or idle / loaded only")

@@ -245,7 +245,7 @@ mmrl::cli::Registrar reg("experiment", [](CLI::App& app) {
   cmd->add_flag("--short", o->is_short, "at most 98304 steps per configuration (about 10 minutes in all)");
   cmd->add_flag("--with-teacher", o->with_teacher, "keep the config's teacher (default: off, the paper's PPO)");
   cmd->add_option("--eval-episodes", o->eval_episodes, "fixed evaluation episodes at level 10")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
-  cmd->add_option("--threads", o->threads, "torch threads")->capture_default_str()->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  cmd->add_option("--threads", o->threads, "teacher worker threads")->capture_default_str()->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--config", o->config, "PPO config (default configs/obstacles.json when present)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--db", o->db, "database file (default: the training default, cached)")->check(CLI::ExistingFile);

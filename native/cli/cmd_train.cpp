@@ -27,11 +27,12 @@ struct TrainArgs {
   std::string env = "plane", out, config, db, cache = "runs/.cache", init;
   int64_t steps = 0;
   uint64_t seed = 1;
-  int threads = 2;
+  int threads = 2, torch_threads = 1;
   bool resume = false, quiet = false;
   bool no_hit_reward = false, no_curriculum = false;  // obstacle ablations
   std::vector<std::string> sets;
-  CLI::Option *steps_opt = nullptr, *seed_opt = nullptr, *threads_opt = nullptr, *env_opt = nullptr;
+  CLI::Option *steps_opt = nullptr, *seed_opt = nullptr, *threads_opt = nullptr, *torch_threads_opt = nullptr,
+              *env_opt = nullptr;
 };
 
 void run_train(const TrainArgs& a) {
@@ -47,16 +48,18 @@ void run_train(const TrainArgs& a) {
     if (!fs::exists(checkpoint)) throw std::runtime_error("--resume: no checkpoint at " + checkpoint);
     if (!a.config.empty() || !a.sets.empty() || a.seed_opt->count() || a.env_opt->count() ||
         a.no_hit_reward || a.no_curriculum)
-      throw std::runtime_error("--resume continues the saved config: only --steps and --threads may be given");
+      throw std::runtime_error("--resume continues the saved config: only --steps and --threads/--torch-threads may be given");
     c = ppo::Trainer::checkpoint_config(checkpoint);
     if (a.steps_opt->count()) c.total_steps = a.steps;
     if (a.threads_opt->count()) c.threads = a.threads;  // allowed, but then the curve may differ in the last bits
+    if (a.torch_threads_opt->count()) c.torch_threads = a.torch_threads;
   } else {
     if (!a.config.empty()) c = ppo::load_config(a.config);
     if (a.env_opt->count()) c.env = a.env;
     if (a.steps_opt->count()) c.total_steps = a.steps;
     if (a.seed_opt->count()) c.seed = a.seed;
     if (a.threads_opt->count()) c.threads = a.threads;
+    if (a.torch_threads_opt->count()) c.torch_threads = a.torch_threads;
     for (const auto& s : a.sets) ppo::apply_override(c, s);
     if (a.no_hit_reward) c.hit_reward = false;
     if (a.no_curriculum) c.curriculum = false;
@@ -88,9 +91,9 @@ void run_train(const TrainArgs& a) {
   // A new run is resumable from its first moment: a kill before the first iteration's checkpoint
   // resumes from this one.
   if (!a.resume) trainer.save_checkpoint(checkpoint);
-  std::fprintf(stderr, "train %s: %s, obs %d, %d envs x %d steps, %lld steps total, seed %llu, %d threads, db %016llx\n",
+  std::fprintf(stderr, "train %s: %s, obs %d, %d envs x %d steps, %lld steps total, seed %llu, %d+%d threads, db %016llx\n",
                a.out.c_str(), c.env.c_str(), trainer.env().observation_size(), c.num_envs, c.rollout_steps,
-               static_cast<long long>(c.total_steps), static_cast<unsigned long long>(c.seed), c.threads,
+               static_cast<long long>(c.total_steps), static_cast<unsigned long long>(c.seed), c.torch_threads, c.threads,
                static_cast<unsigned long long>(db.id));
 
   ppo::RunLog log(a.out, a.resume ? trainer.iteration() : -1);
@@ -136,7 +139,11 @@ mmrl::cli::Registrar reg("train", [](CLI::App& app) {
   cmd->add_flag("--resume", a->resume, "continue from OUT/checkpoint.pt");
   cmd->add_option("--init", a->init,
                   "fine-tune: start from this checkpoint's policy, normalizer and level (a new run: fresh optimizer and schedules)");
-  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)")->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  a->threads_opt = cmd->add_option("--threads", a->threads, "teacher worker threads (default: the config's)")
+                       ->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  a->torch_threads_opt = cmd->add_option("--torch-threads", a->torch_threads,
+                                         "torch threads (default: the config's, 1: see PpoConfig::torch_threads)")
+                             ->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();

@@ -18,6 +18,7 @@ using nlohmann::json;
 template <class Config, class F>
 void for_each_field(Config& c, F&& f) {
   f("env", c.env); f("total_steps", c.total_steps); f("seed", c.seed); f("threads", c.threads);
+  f("torch_threads", c.torch_threads);
   f("num_envs", c.num_envs); f("rollout_steps", c.rollout_steps);
   f("hidden", c.hidden); f("activation", c.activation); f("init_log_std", c.init_log_std);
   f("final_std", c.final_std);
@@ -151,6 +152,7 @@ void validate(const PpoConfig& c) {
   // Upper bounds and finiteness: what a run can hold in memory and time.
   need(c.total_steps <= kMaxTotalSteps, "total_steps must be at most 1e10");
   need(c.threads >= 1 && c.threads <= kMaxThreads, "threads must be in 1..64");
+  need(c.torch_threads >= 1 && c.torch_threads <= kMaxThreads, "torch_threads must be in 1..64");
   need(c.num_envs <= 4096 && c.rollout_steps <= 100000 && batch_size(c) <= 10'000'000,
        "num_envs must be at most 4096, rollout_steps at most 100000 and num_envs*rollout_steps at most 1e7");
   need(c.hidden <= 4096, "hidden must be at most 4096");

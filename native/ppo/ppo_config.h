@@ -15,7 +15,10 @@ struct PpoConfig {
   std::string env = "plane";
   int64_t total_steps = 100000;  // env steps (all envs together)
   uint64_t seed = 1;
-  int threads = 2;               // torch::set_num_threads
+  int threads = 2;               // worker threads of the teacher's labelling (std::thread)
+  // torch::set_num_threads. 1: with 2 and the other core busy (a build beside the run), every small op
+  // waits at an OpenMP barrier for a descheduled thread: 40x slower training measured (docs/RELIABILITY.md).
+  int torch_threads = 1;
   int num_envs = 64;
   int rollout_steps = 32;        // per env per iteration; every iteration starts fresh episodes
 

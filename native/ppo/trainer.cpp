@@ -164,7 +164,7 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env) : impl_
   m.n = m.env->size();
   m.d = m.env->observation_size();
   m.T = config.rollout_steps;
-  torch::set_num_threads(config.threads);
+  torch::set_num_threads(config.torch_threads);
   torch::manual_seed(config.seed);
   m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std, config.mixture);
   if (config.final_std > 0) m.agent->log_std.requires_grad_(false);  // scheduled, not learned (iterate)

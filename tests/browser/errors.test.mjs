@@ -1,12 +1,24 @@
 // Missing or corrupt files show a readable error panel over a drawn scene, never a blank canvas.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, canvasVariance, screenshot } from './helpers.mjs';
+import fs from 'node:fs';
+import path from 'node:path';
+import { launch, openPage, canvasVariance, screenshot, repo } from './helpers.mjs';
+import { linearPolicyOnnx } from './onnx_writer.mjs';
+
+// The shipped plane policy with one byte of its weights changed: still a valid model, but not its weights.
+function damagedPolicy() {
+  const b = fs.readFileSync(path.join(repo, 'web/public/policies/plane.onnx'));
+  b[Math.floor(b.length / 2)] ^= 0x40;
+  return b;
+}
 
 let env;
 before(async () => {
   env = await launch({ routes: {
     '/test/corrupt.onnx': Buffer.from('this is not an onnx model'.repeat(10)),
+    '/test/damaged.onnx': damagedPolicy(),
+    '/test/unstamped.onnx': linearPolicyOnnx(17, new Float32Array(17 * 12), new Float32Array(12), { checksum: 'omit' }),
     '/test/corrupt.mmrldb': Buffer.from('MMRL?'.repeat(40)),
     '/test/broken/mmrl.mjs': 'export default async function () { throw new Error("instantiate failed"); }',
   } });
@@ -21,6 +33,8 @@ async function errorPanel(page) {
 const cases = [
   ['policy=missing.onnx', /missing\.onnx.*(404|could not)/s, true],
   ['policy=test/corrupt.onnx', /corrupt\.onnx.*not a valid ONNX/s, true],
+  ['policy=test/damaged.onnx', /damaged\.onnx: the weights do not match their checksum/, true],
+  ['policy=test/unstamped.onnx', /unstamped\.onnx: no weights_checksum/, true],
   ['db=test/corrupt.mmrldb', /corrupt\.mmrldb/, false],
   ['wasm=nowhere/mmrl.mjs', /WebAssembly core/, false],
   ['wasm=test/broken/mmrl.mjs', /failed to start.*instantiate failed/s, false],

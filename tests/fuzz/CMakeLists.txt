@@ -1,6 +1,7 @@
 # libFuzzer targets with ASan + UBSan (clang only): scripts/build-fuzz.sh configures build/fuzz with
 # MMRL_FUZZ=ON and the sanitizer flags for every library, then scripts/fuzz.sh runs them on the
 # committed seed corpora in corpus/<target>/.
+find_package(Protobuf REQUIRED)  # ONNX's targets name protobuf::libprotobuf
 find_package(ONNX REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
