@@ -12,7 +12,7 @@ if command -v ccache >/dev/null && [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]; th
 fi
 case "$kind" in
   asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-        targets=(mmrl_anim_tests mmrl_bvh_tests mmrl_synth_tests mmrl_db_tests mmrl_search_tests mmrl_matcher_tests
+        targets=(mmrl_io_tests mmrl_anim_tests mmrl_bvh_tests mmrl_synth_tests mmrl_db_tests mmrl_search_tests mmrl_matcher_tests
                  mmrl_env_tests mmrl_realdata_tests)
         select=(-LE "^(ppo|cli)$") ;;
   tsan) flags="-fsanitize=thread -fno-omit-frame-pointer"

@@ -26,7 +26,8 @@ Vec3 sample_goal(float goal_area, float min_distance, std::mt19937_64& g) {
   const float h = 0.5f * goal_area;
   Vec3 goal;
   do {
-    goal = Vec3(rng::uniform(g, -h, h), 0.0f, rng::uniform(g, -h, h));
+    const float z = rng::uniform(g, -h, h);  // z first: one draw per statement, the same on every compiler
+    goal = Vec3(rng::uniform(g, -h, h), 0.0f, z);
   } while (goal.norm() < min_distance);
   return goal;
 }

@@ -36,7 +36,8 @@ std::vector<Obstacle> spawn_obstacles(const ObstacleFieldConfig& c, float speed_
     int tries = 0;
     do {
       if (++tries > kTries) throw std::runtime_error("spawn_obstacles: no free place for obstacle " + std::to_string(i));
-      o.position = Vec2(rng::uniform(g, -lim, lim), rng::uniform(g, -lim, lim));
+      const float y = rng::uniform(g, -lim, lim);  // y first: one draw per statement, the same on every compiler
+      o.position = Vec2(rng::uniform(g, -lim, lim), y);
     } while ((o.position - start).norm() < o.radius + c.start_clearance ||
              (o.position - goal).norm() < o.radius + c.goal_clearance);
     // Overlaps between obstacles are allowed: they drift through each other.

@@ -6,11 +6,15 @@ namespace mmrl::synth {
 
 namespace {
 
+// Draws are sequenced one per statement: the order of a call's arguments is unspecified (gcc evaluates
+// them right to left, clang left to right), so draws among them gave each compiler another data set.
+// The order kept is the one the default data set (and the shipped policies' database) was made with.
 double walk_speed(Rng& r) { return r.uniform(0.8, 1.8); }
 double run_speed(Rng& r) { return r.uniform(2.5, 4.0); }
 double sharp_angle(Rng& r) {
   static const double angles[] = {45.0, 90.0, 90.0, 135.0, 180.0};
-  return r.sign() * angles[r.integer(0, 4)] * kDeg;
+  const double sign = r.sign();
+  return sign * angles[r.integer(0, 4)] * kDeg;
 }
 
 Command idle(double d) { return {"idle", d}; }
@@ -59,7 +63,10 @@ void starts_stops(Builder& b, double seconds, Rng& r) {
     const bool run = r.chance(0.3);
     const double v = run ? run_speed(r) : walk_speed(r);
     b.add(gait(v, r.uniform(2.0, 5.0)));
-    if (r.chance(0.3)) b.add(gait(run ? run_speed(r) : walk_speed(r), r.uniform(1.5, 3.0)));
+    if (r.chance(0.3)) {
+      const double seconds_more = r.uniform(1.5, 3.0);
+      b.add(gait(run ? run_speed(r) : walk_speed(r), seconds_more));
+    }
     b.add(idle(r.uniform(1.5, 3.5)));
   }
 }
@@ -68,7 +75,8 @@ void turns(Builder& b, double seconds, Rng& r) {
   double v = walk_speed(r);
   b.add(gait(v, 2.0));
   while (b.total < seconds) {
-    b.add(turn(v, sharp_angle(r), r.uniform(2.2, 3.0)));
+    const double turn_seconds = r.uniform(2.2, 3.0);
+    b.add(turn(v, sharp_angle(r), turn_seconds));
     Command straight = gait(v, r.uniform(1.5, 3.0));
     straight.yaw_rate = drift(r);
     b.add(straight);
@@ -82,7 +90,8 @@ void spot_turns(Builder& b, double seconds, Rng& r) {
     b.add(spot_turn(sharp_angle(r), r));
     b.add(idle(r.uniform(1.0, 2.5)));
     if (r.chance(0.3)) {
-      b.add(gait(r.uniform(0.8, 1.3), r.uniform(1.5, 3.0)));
+      const double walk_seconds = r.uniform(1.5, 3.0);
+      b.add(gait(r.uniform(0.8, 1.3), walk_seconds));
       b.add(idle(r.uniform(1.2, 2.0)));
     }
   }
@@ -93,11 +102,17 @@ void runs(Builder& b, double seconds, Rng& r) {
   while (b.total < seconds) {
     const double v = run_speed(r);
     const double pick = r.uniform();
-    if (pick < 0.35) b.add(gait(v, r.uniform(2.0, 4.0)));
-    else if (pick < 0.65) b.add(curve(v, r.sign() * r.uniform(15.0, 45.0) * kDeg, r.uniform(2.0, 4.0)));
-    else if (pick < 0.85) b.add(turn(v, r.sign() * (r.chance(0.5) ? 45.0 : 90.0) * kDeg, r.uniform(2.5, 3.0)));
-    else {
-      b.add(gait(walk_speed(r), r.uniform(2.0, 3.0)));
+    if (pick < 0.35) {
+      b.add(gait(v, r.uniform(2.0, 4.0)));
+    } else if (pick < 0.65) {
+      const double t = r.uniform(2.0, 4.0), sign = r.sign();
+      b.add(curve(v, sign * r.uniform(15.0, 45.0) * kDeg, t));
+    } else if (pick < 0.85) {
+      const double t = r.uniform(2.5, 3.0), sign = r.sign();
+      b.add(turn(v, sign * (r.chance(0.5) ? 45.0 : 90.0) * kDeg, t));
+    } else {
+      const double t = r.uniform(2.0, 3.0);
+      b.add(gait(walk_speed(r), t));
       if (r.chance(0.4)) b.add(idle(r.uniform(1.5, 2.5)));
     }
   }
@@ -105,7 +120,10 @@ void runs(Builder& b, double seconds, Rng& r) {
 
 void curves(Builder& b, double seconds, Rng& r) {
   b.add(gait(walk_speed(r), 1.5));
-  while (b.total < seconds) b.add(curve(walk_speed(r), r.sign() * r.uniform(10.0, 70.0) * kDeg, r.uniform(2.0, 5.0)));
+  while (b.total < seconds) {
+    const double t = r.uniform(2.0, 5.0), sign = r.sign(), angle = r.uniform(10.0, 70.0);
+    b.add(curve(walk_speed(r), sign * angle * kDeg, t));
+  }
 }
 
 void speeds(Builder& b, double seconds, Rng& r) {
@@ -121,9 +139,16 @@ void speeds(Builder& b, double seconds, Rng& r) {
 void backward_sidestep(Builder& b, double seconds, Rng& r) {
   while (b.total < seconds) {
     const double pick = r.uniform();
-    if (pick < 0.4) b.add(offset_move("backward", r.uniform(0.5, 1.0), kPi, r.uniform(2.0, 4.0)));
-    else if (pick < 0.75) b.add(offset_move("sidestep", r.uniform(0.25, 0.45), r.sign() * 0.5 * kPi, r.uniform(1.5, 3.0)));
-    else b.add(gait(walk_speed(r), r.uniform(2.0, 3.0)));
+    if (pick < 0.4) {
+      const double t = r.uniform(2.0, 4.0);
+      b.add(offset_move("backward", r.uniform(0.5, 1.0), kPi, t));
+    } else if (pick < 0.75) {
+      const double t = r.uniform(1.5, 3.0), sign = r.sign();
+      b.add(offset_move("sidestep", r.uniform(0.25, 0.45), sign * 0.5 * kPi, t));
+    } else {
+      const double t = r.uniform(2.0, 3.0);
+      b.add(gait(walk_speed(r), t));
+    }
     if (r.chance(0.5)) b.add(idle(r.uniform(1.2, 2.5)));
   }
 }
@@ -135,13 +160,15 @@ void wander(Builder& b, double seconds, Rng& r) {
     const double pick = r.uniform();
     if (pick < 0.40) {
       v = r.chance(0.8) ? walk_speed(r) : run_speed(r);
-      b.add(curve(v, r.uniform(-40.0, 40.0) * kDeg * (v > 2.2 ? 0.6 : 1.0), r.uniform(1.5, 4.0)));
+      const double t = r.uniform(1.5, 4.0);
+      b.add(curve(v, r.uniform(-40.0, 40.0) * kDeg * (v > 2.2 ? 0.6 : 1.0), t));
     } else if (pick < 0.55) {
       v = run_speed(r);
       b.add(gait(v, r.uniform(2.0, 4.0)));
     } else if (pick < 0.70) {
       if (v > 2.2) v = walk_speed(r);
-      b.add(turn(v, sharp_angle(r), r.uniform(2.2, 3.0)));
+      const double t = r.uniform(2.2, 3.0);
+      b.add(turn(v, sharp_angle(r), t));
     } else if (pick < 0.80) {
       b.add(idle(r.uniform(1.5, 3.0)));
       v = walk_speed(r);
@@ -152,10 +179,12 @@ void wander(Builder& b, double seconds, Rng& r) {
       v = walk_speed(r);
       b.add(gait(v, 2.0));
     } else if (pick < 0.94) {
-      b.add(offset_move("backward", r.uniform(0.5, 1.0), kPi, r.uniform(1.5, 3.0)));
+      const double t = r.uniform(1.5, 3.0);
+      b.add(offset_move("backward", r.uniform(0.5, 1.0), kPi, t));
       b.add(idle(1.2));
     } else {
-      b.add(offset_move("sidestep", r.uniform(0.25, 0.45), r.sign() * 0.5 * kPi, r.uniform(1.5, 2.5)));
+      const double t = r.uniform(1.5, 2.5), sign = r.sign();
+      b.add(offset_move("sidestep", r.uniform(0.25, 0.45), sign * 0.5 * kPi, t));
       b.add(idle(1.2));
     }
   }

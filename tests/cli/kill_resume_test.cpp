@@ -140,22 +140,19 @@ TEST_CASE("a run killed at every file write resumes to the uninterrupted run's w
   CHECK(points == kSetupPoints + 4 * kIterationPoints + 3 + 3 + 3);
 }
 
-TEST_CASE("a resume killed at every file write still resumes to the same run", "[cli][kill]") {
+TEST_CASE("a resume killed at every write of its start still resumes to the same run", "[cli][kill]") {
   const RunFiles& ref = reference();
-  // First interrupted at the end of iteration 2's checkpoint, then the resume is killed at each of its points.
+  // First interrupted at the end of iteration 2's checkpoint, then the resume is killed at each point of
+  // what it rewrites before training on: config.json, run.json, log.csv and log.jsonl (3 points each; the
+  // writes after those are a new run's, killed at every point by the test above).
   const std::string after_two = "MMRL_KILL_AT_WRITE=" + std::to_string(kSetupPoints + 2 * kIterationPoints);
-  for (int n = 1; n < 100; ++n) {
+  for (int n = 1; n <= 4 * 3; ++n) {
     const std::string dir = test::scratch("resume_kill_at_" + std::to_string(n));
     const test::RunResult first = test::run_cli(train_args(dir), {after_two});
     REQUIRE(first.killed());
     const test::RunResult r = test::run_cli(resume_args(dir), {"MMRL_KILL_AT_WRITE=" + std::to_string(n)});
     INFO("resume killed at write point " << n);
-    if (!r.killed()) {
-      INFO(r.output);
-      REQUIRE(r.exit_code == 0);
-      check_same(dir, ref);
-      break;
-    }
+    REQUIRE(r.killed());
     finish(dir);
     check_same(dir, ref);
     fs::remove_all(dir);
