@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sanitizer builds of the ctest suites (clang): `asan` = ASan + UBSan on the core's suites (every suite
-# but ppo and cli, which link libtorch), `tsan` = ThreadSanitizer on the search suite (its batch search
-# runs on threads). Each builds into build/<kind>, runs ctest there and ends with ctest's summary line.
+# but ppo and cli, which link libtorch), `tsan` = ThreadSanitizer on the search suite's batch search (the
+# code that runs on threads; the other search tests take minutes under TSan and start no thread).
+# Each builds into build/<kind>, runs ctest there and ends with ctest's summary line.
 #   scripts/sanitize.sh asan|tsan [ctest args...]
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,7 @@ case "$kind" in
         select=(-LE "^(ppo|cli)$") ;;
   tsan) flags="-fsanitize=thread -fno-omit-frame-pointer"
         targets=(mmrl_search_tests)
-        select=(-L "^search$") ;;
+        select=(-L "^search$" -R "batch search") ;;
   *) echo "sanitize: unknown kind '$kind' (asan or tsan)"; exit 2 ;;
 esac
 dir=build/$kind
