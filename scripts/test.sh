@@ -57,10 +57,11 @@ else
 fi
 took
 
+# Test files are named, not their folder: Node.js 22 takes a folder argument as a module to run.
 phase "wasm build"
 if scripts/build-wasm.sh > build/logs/build-wasm.log 2>&1; then
   took; phase "node tests"
-  node --test tests/node/ 2>&1 | tee build/logs/node.log | tail -12
+  node --test --test-reporter=tap tests/node/*.test.mjs 2>&1 | tee build/logs/node.log | tail -12
   count_node build/logs/node.log || broken+=("node tests produced no summary")
   took
 else
@@ -71,7 +72,7 @@ if [ -d tests/browser ]; then
   phase "web build"
   if npm run -s build:web > build/logs/build-web.log 2>&1; then
     took; phase "browser tests (soak ${MMRL_SOAK_SECONDS:-60} s)"
-    node --test --test-concurrency=1 tests/browser/ 2>&1 | tee build/logs/browser.log | grep -E "^# (soak|Subtest)|soak " | head -3
+    node --test --test-reporter=tap --test-concurrency=1 tests/browser/*.test.mjs 2>&1 | tee build/logs/browser.log | grep -E "^# (soak|Subtest)|soak " | head -3
     tail -12 build/logs/browser.log
     count_node build/logs/browser.log || broken+=("browser tests produced no summary")
     took

@@ -19,13 +19,21 @@ mmrl_add_tests(search DEPS mmrl_search mmrl_synth)
 mmrl_add_tests(matcher DEPS mmrl_matcher mmrl_synth)
 mmrl_add_tests(env DEPS mmrl_env mmrl_synth)
 mmrl_add_tests(realdata DEPS mmrl_db mmrl_synth)
+mmrl_add_tests(import DEPS mmrl_db mmrl_synth)
 if(MMRL_BUILD_NATIVE)
   # Imported targets from native/ are directory-scoped: find them here too for the ppo tests.
   find_package(Torch REQUIRED)
   find_package(ONNX REQUIRED)
-  mmrl_add_tests(ppo DEPS mmrl_ppo mmrl_onnx mmrl_core)
+  mmrl_add_tests(ppo DEPS mmrl_ppo mmrl_eval mmrl_onnx mmrl_core)
+  mmrl_add_tests(eval DEPS mmrl_eval mmrl_ppo mmrl_core)
   # The CLI as a user runs it: bad options and paths, kill -9 at every file write.
   mmrl_add_tests(cli DEPS mmrl_onnx mmrl_core)
   target_compile_definitions(mmrl_cli_tests PRIVATE MMRL_CLI="$<TARGET_FILE:mmrl>")
   add_dependencies(mmrl_cli_tests mmrl)
 endif()
+
+# Public BVH files from Debian packages (scripts/setup.sh installs assimp-testmodels); skipped without them.
+add_executable(mmrl_debian_bvh_check external/debian_bvh_check.cpp)
+target_link_libraries(mmrl_debian_bvh_check PRIVATE mmrl_db mmrl_synth)
+add_test(NAME debian_bvh_files COMMAND mmrl_debian_bvh_check)
+set_tests_properties(debian_bvh_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -16,12 +16,13 @@
 #include <thread>
 #include <vector>
 
+#include "shared/anim/rng.h"
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
 #include "native/cli/option_ranges.h"
-#include "native/ppo/evaluate.h"
-#include "native/ppo/run_database.h"
-#include "native/ppo/task_env.h"
+#include "native/eval/evaluate.h"
+#include "native/tasks/run_database.h"
+#include "native/tasks/task_env.h"
 #include "native/ppo/trainer.h"
 
 namespace {
@@ -46,12 +47,12 @@ double median(std::vector<double> v) {
 }
 
 // Env steps per second with random actions: what training could reach if PPO cost nothing.
-double env_only_steps_per_second(ppo::BatchEnv& batch, int steps) {
+double env_only_steps_per_second(tasks::BatchEnv& batch, int steps) {
   const int n = batch.size();
   std::vector<float> obs(static_cast<size_t>(n) * batch.observation_size()), actions(static_cast<size_t>(n) * 12);
   std::vector<StepInfo> infos(n);
   std::mt19937_64 rng(1);
-  std::normal_distribution<float> nd(0.0f, 1.0f);
+  mmrl::rng::Normal nd;
   batch.reset(1, obs.data());
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
@@ -97,9 +98,9 @@ Figures bench_seeds(const ppo::PpoConfig& base, const BenchArgs& a, const Databa
   for (int k = 0; k < a.seeds; ++k) {
     ppo::PpoConfig c = base;
     c.seed = base.seed + k;
-    ppo::Trainer trainer(c, ppo::make_task_batch(c.env, db, index, c.num_envs));
-    auto eval_env = ppo::make_task_batch(c.env, db, index, c.eval_episodes);
-    const ppo::Controller mean_policy = [&](ppo::BatchEnv&, const float* obs, int n, float* act) {
+    ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs));
+    auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes);
+    const eval::Controller mean_policy = [&](tasks::BatchEnv&, const float* obs, int n, float* act) {
       trainer.act_mean(obs, n, act);
     };
     double eval_seconds = 0, best = 0;
@@ -109,7 +110,7 @@ Figures bench_seeds(const ppo::PpoConfig& base, const BenchArgs& a, const Databa
     while (!trainer.finished()) {
       s = trainer.iterate();
       if (s.iteration % a.eval_every != 0 && !trainer.finished()) continue;
-      const ppo::EvalResult r = ppo::evaluate(*eval_env, mean_policy, c.eval_seed, eval_env->step_seconds());
+      const eval::EvalResult r = eval::evaluate(*eval_env, mean_policy, c.eval_seed, eval_env->step_seconds());
       eval_seconds += r.seconds;
       best = std::max(best, r.success_ratio);
       std::printf("  seed %llu  it %3d  %7lld steps  %6.2f s  train success %.2f  eval success %.2f  return %.2f\n",
@@ -157,7 +158,7 @@ void run_bench(const BenchArgs& a) {
     throw std::runtime_error("bench train: --load must be both, idle or loaded");
 
   const auto t_db = std::chrono::steady_clock::now();
-  const Database db = ppo::run_database(a.db, a.cache);
+  const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
   std::printf("database %016llx: %d frames (ready in %.1f s)\n", static_cast<unsigned long long>(db.id), db.frames,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t_db).count());
@@ -181,7 +182,7 @@ void run_bench(const BenchArgs& a) {
   if (!loaded_line.empty())
     std::printf("loaded (%d torch threads, %d busy core(s)): %s\n", base.torch_threads, busy, loaded_line.c_str());
 
-  auto batch = ppo::make_task_batch(base.env, db, index, base.num_envs);
+  auto batch = tasks::make_task_batch(base.env, db, index, base.num_envs);
   std::printf("env-only throughput: %.0f steps/s (%d envs, random actions)\n",
               env_only_steps_per_second(*batch, 300), base.num_envs);
   rusage ru{};

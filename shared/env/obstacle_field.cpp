@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "shared/env/rng.h"
+#include "shared/anim/rng.h"
 
 namespace mmrl {
 
@@ -36,8 +36,12 @@ std::vector<Obstacle> spawn_obstacles(const ObstacleFieldConfig& c, float speed_
     int tries = 0;
     do {
       if (++tries > kTries) throw std::runtime_error("spawn_obstacles: no free place for obstacle " + std::to_string(i));
-      const float y = rng::uniform(g, -lim, lim);  // y first: one draw per statement, the same on every compiler
-      o.position = Vec2(rng::uniform(g, -lim, lim), y);
+      // One draw per statement: the order of draws inside one expression is up to the compiler (GCC
+      // and Emscripten's clang differ), and native and wasm must spawn the same discs. y first is
+      // the order the native builds always drew in.
+      const float y = rng::uniform(g, -lim, lim);
+      const float x = rng::uniform(g, -lim, lim);
+      o.position = Vec2(x, y);
     } while ((o.position - start).norm() < o.radius + c.start_clearance ||
              (o.position - goal).norm() < o.radius + c.goal_clearance);
     // Overlaps between obstacles are allowed: they drift through each other.

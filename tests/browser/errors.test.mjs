@@ -18,9 +18,12 @@ before(async () => {
   env = await launch({ routes: {
     '/test/corrupt.onnx': Buffer.from('this is not an onnx model'.repeat(10)),
     '/test/damaged.onnx': damagedPolicy(),
-    '/test/unstamped.onnx': linearPolicyOnnx(17, new Float32Array(17 * 12), new Float32Array(12), { checksum: 'omit' }),
+    '/test/unstamped.onnx': linearPolicyOnnx(17, new Float32Array(17 * 12), new Float32Array(12), {}, { checksum: 'omit' }),
     '/test/corrupt.mmrldb': Buffer.from('MMRL?'.repeat(40)),
     '/test/broken/mmrl.mjs': 'export default async function () { throw new Error("instantiate failed"); }',
+    // The plane task's 17 observations, but trained on another database / for the other task.
+    '/test/other-db.onnx': linearPolicyOnnx(17, new Float32Array(17 * 12), new Float32Array(12), { env: 'plane', database_id: 'ffffffffffffffff' }),
+    '/test/other-task.onnx': linearPolicyOnnx(17, new Float32Array(17 * 12), new Float32Array(12), { env: 'obstacles' }),
   } });
 });
 after(async () => { await env?.close(); });
@@ -35,6 +38,8 @@ const cases = [
   ['policy=test/corrupt.onnx', /corrupt\.onnx.*not a valid ONNX/s, true],
   ['policy=test/damaged.onnx', /damaged\.onnx: the weights do not match their checksum/, true],
   ['policy=test/unstamped.onnx', /unstamped\.onnx: no weights_checksum/, true],
+  ['policy=test/other-db.onnx', /other-db\.onnx was trained on database ffffffffffffffff; this page runs [0-9a-f]{16}/, true],
+  ['policy=test/other-task.onnx', /other-task\.onnx was trained for the obstacles task, not plane/, true],
   ['db=test/corrupt.mmrldb', /corrupt\.mmrldb/, false],
   ['wasm=nowhere/mmrl.mjs', /WebAssembly core/, false],
   ['wasm=test/broken/mmrl.mjs', /failed to start.*instantiate failed/s, false],

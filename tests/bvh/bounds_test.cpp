@@ -18,9 +18,11 @@ using namespace mmrl;
 
 namespace {
 
-BvhDocument walk_document(int frames, double frame_time) {
+// A walk sampled at `motion_fps`, labelled with `frame_time` (the importer's cleanup cuts a walk whose
+// label makes it impossibly fast, so the accepted rates get motion sampled at their own rate).
+BvhDocument walk_document(int frames, double frame_time, float motion_fps = 60.0f) {
   const Skeleton s = test::biped();
-  BvhDocument d = make_bvh_document(s, test::biped_walk(s, frames, 60.0f));
+  BvhDocument d = make_bvh_document(s, test::biped_walk(s, frames, motion_fps));
   d.frame_time = frame_time;
   return d;
 }
@@ -40,8 +42,8 @@ TEST_CASE("frame times outside 0.0001..1 s are refused before import", "[bvh][bo
     CHECK_THROWS_WITH(parse_bvh(text), Catch::Contains("expected a frame time of 0.0001..1 s"));
   }
   // The bounds themselves are rates real files use: 1 fps and 10 kHz import.
-  CHECK(import_bvh(walk_document(3, 1.0), "slow").clip.frames == 121);
-  CHECK(import_bvh(walk_document(200, 1e-4), "fast").clip.frames == 2);
+  CHECK(import_bvh(walk_document(3, 1.0, 1.0f), "slow").clip.frames == 121);
+  CHECK(import_bvh(walk_document(200, 1e-4, 1e4f), "fast").clip.frames == 2);
 }
 
 TEST_CASE("a frame count the clip cannot hold is refused, not allocated", "[bvh][bounds]") {

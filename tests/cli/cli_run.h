@@ -22,11 +22,23 @@ namespace mmrl::test {
 
 inline std::string cli_path() { return MMRL_CLI; }
 
-// Scratch folder per test under the build tree, emptied first.
+// Scratch folder per test and process under the build tree, emptied first and removed when the process
+// ends (ctest runs the test cases of one binary as parallel processes: a shared folder was wiped under
+// another's feet).
 inline std::string scratch(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::current_path() / "cli_scratch" / name;
+  struct Cleanup {
+    std::vector<std::filesystem::path> dirs;
+    ~Cleanup() {
+      std::error_code ec;
+      for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
+    }
+  };
+  static Cleanup cleanup;
+  const std::filesystem::path p =
+      std::filesystem::current_path() / "cli_scratch" / (name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  cleanup.dirs.push_back(p);
   return p.string();
 }
 

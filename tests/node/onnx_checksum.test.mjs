@@ -7,7 +7,9 @@ import path from 'node:path';
 import { root } from './mmrl_module.mjs';
 import { fnv1a64Hex, graphChecksum, storedChecksum, verifyWeightsChecksum } from '../../web/src/onnx_checksum.js';
 
-const shipped = ['plane', 'obstacles'].map((t) => path.join(root, `web/public/policies/${t}.onnx`));
+// Every policy the page ships.
+const dir = path.join(root, 'web/public/policies');
+const shipped = fs.readdirSync(dir).filter((f) => f.endsWith('.onnx')).map((f) => path.join(dir, f));
 
 test('FNV-1a 64 in 32-bit halves matches the reference values', () => {
   const bytes = (s) => new TextEncoder().encode(s);
@@ -26,7 +28,7 @@ for (const file of shipped) {
 }
 
 test('a damaged weight, a missing checksum and a truncated file are refused with a reason', () => {
-  const good = new Uint8Array(fs.readFileSync(shipped[0]));
+  const good = new Uint8Array(fs.readFileSync(path.join(dir, 'plane.onnx')));
   const damaged = good.slice();
   damaged[Math.floor(good.length / 2)] ^= 0x40;  // the middle of the file lies in the weights
   assert.throws(() => verifyWeightsChecksum(damaged, 'p.onnx'), /p\.onnx: the weights do not match their checksum/);

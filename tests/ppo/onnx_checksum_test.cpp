@@ -3,6 +3,7 @@
 // damaged copies of plane.onnx ran with altered weights.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -122,4 +123,19 @@ TEST_CASE("240 damaged copies of the shipped plane policy: none runs with altere
   INFO(refused << " refused, " << same << " accepted with the original weights");
   CHECK(refused + same == 240);
   CHECK(refused >= 200);
+}
+
+TEST_CASE("every shipped policy carries its weights checksum and loads", "[onnx][checksum]") {
+  namespace fs = std::filesystem;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(test::source_dir() + "/web/public/policies")) {
+    if (e.path().extension() != ".onnx") continue;
+    INFO(e.path().string());
+    const std::string bytes = read_bytes(e.path().string());
+    CHECK(onnx_policy::stored_weights_checksum(bytes) == onnx_policy::graph_checksum(bytes));
+    const OnnxPolicy p = OnnxPolicy::load(e.path().string());
+    CHECK(p.metadata_props().count(onnx_policy::kWeightsChecksumKey) == 1);
+    ++n;
+  }
+  CHECK(n >= 3);  // plane, obstacles and the CMU plane policy
 }

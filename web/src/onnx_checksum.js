@@ -3,45 +3,12 @@
 // "fnv1a64:<16 hex digits>" the exporter stamps (native/onnx/weights_checksum.h does the same scan).
 // Damaged weights are often still a valid model; only this tells them apart.
 
-const GRAPH = 7, METADATA = 14, KEY = 1, VALUE = 2;
+import { forEachField, onnxMetadata } from './onnx_metadata.js';
+
+const GRAPH = 7;
 export const WEIGHTS_CHECKSUM_KEY = 'weights_checksum';
 
 function malformed(why) { throw new Error(`not a valid ONNX file (${why})`); }
-
-function varint(b, pos) {
-  let v = 0, scale = 1;
-  for (let k = 0; k < 10; ++k) {
-    if (pos.i >= b.length) malformed('truncated varint');
-    const c = b[pos.i++];
-    v += (c & 0x7f) * scale;  // lengths and tags stay far below 2^53
-    if (!(c & 0x80)) return v;
-    scale *= 128;
-  }
-  malformed('varint longer than 10 bytes');
-}
-
-// Top-level fields of a protobuf message: [{ number, wire, begin, end }] (begin/end: wire type 2 payload).
-function fields(b, begin = 0, end = b.length) {
-  const out = [], pos = { i: begin };
-  const view = b.subarray(0, end);
-  while (pos.i < end) {
-    const tag = varint(view, pos);
-    const f = { number: Math.floor(tag / 8), wire: tag % 8, begin: 0, end: 0 };
-    if (f.number === 0) malformed('field number 0');
-    if (f.wire === 0) varint(view, pos);
-    else if (f.wire === 1 || f.wire === 5) {
-      const n = f.wire === 1 ? 8 : 4;
-      if (end - pos.i < n) malformed('truncated fixed-size field');
-      pos.i += n;
-    } else if (f.wire === 2) {
-      const n = varint(view, pos);
-      if (n > end - pos.i) malformed('a field runs past the end of the file');
-      f.begin = pos.i; f.end = pos.i + n; pos.i = f.end;
-    } else malformed(`wire type ${f.wire}`);
-    out.push(f);
-  }
-  return out;
-}
 
 // FNV-1a 64 with the 64-bit state as two 32-bit halves; the prime is 2^40 + 0x1b3.
 export function fnv1a64Hex(b, begin = 0, end = b.length) {
@@ -56,29 +23,23 @@ export function fnv1a64Hex(b, begin = 0, end = b.length) {
   return hi.toString(16).padStart(8, '0') + lo.toString(16).padStart(8, '0');
 }
 
-const utf8 = new TextDecoder();
-
 export function graphChecksum(bytes) {
-  const graphs = fields(bytes).filter((f) => f.number === GRAPH);
+  const graphs = [];
+  try {
+    forEachField(bytes, 0, bytes.length, (number, begin, end) => { if (number === GRAPH) graphs.push([begin, end]); });
+  } catch (e) {
+    malformed(e.message);
+  }
   if (graphs.length !== 1) malformed(graphs.length ? 'more than one graph' : 'no graph');
-  if (graphs[0].wire !== 2) malformed('graph is not a message');
-  return `fnv1a64:${fnv1a64Hex(bytes, graphs[0].begin, graphs[0].end)}`;
+  return `fnv1a64:${fnv1a64Hex(bytes, graphs[0][0], graphs[0][1])}`;
 }
 
 export function storedChecksum(bytes) {
-  const found = [];
-  for (const f of fields(bytes)) {
-    if (f.number !== METADATA || f.wire !== 2) continue;
-    let key = null, value = '';
-    for (const e of fields(bytes, f.begin, f.end)) {
-      if (e.wire !== 2) continue;
-      if (e.number === KEY) key = utf8.decode(bytes.subarray(e.begin, e.end));
-      if (e.number === VALUE) value = utf8.decode(bytes.subarray(e.begin, e.end));
-    }
-    if (key === WEIGHTS_CHECKSUM_KEY) found.push(value);
+  try {
+    return onnxMetadata(bytes)[WEIGHTS_CHECKSUM_KEY] ?? '';
+  } catch (e) {
+    return malformed(e.message);
   }
-  if (found.length > 1) throw new Error(`the metadata holds ${WEIGHTS_CHECKSUM_KEY} ${found.length} times`);
-  return found[0] ?? '';
 }
 
 // Throws an Error naming `what` when the checksum is missing or does not match the graph.
