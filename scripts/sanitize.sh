@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Sanitizer builds of the ctest suites (clang): `asan` = ASan + UBSan on the core's suites (every suite
-# but ppo and cli, which link libtorch), `tsan` = ThreadSanitizer on the search suite's batch search (the
-# code that runs on threads; the other search tests take minutes under TSan and start no thread).
+# Sanitizer builds of the ctest suites (clang): `asan` = ASan + UBSan on the core's suites (every suite but
+# ppo, eval and cli, which link libtorch; the public Debian BVH check too), `tsan` = ThreadSanitizer on the
+# search suite's batch search (the code that runs on threads; the other search tests take minutes under
+# TSan and start no thread).
 # Each builds into build/<kind>, runs ctest there and ends with ctest's summary line.
 #   scripts/sanitize.sh asan|tsan [ctest args...]
 set -uo pipefail
@@ -14,7 +15,7 @@ fi
 case "$kind" in
   asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
         targets=(mmrl_io_tests mmrl_anim_tests mmrl_bvh_tests mmrl_synth_tests mmrl_db_tests mmrl_search_tests mmrl_matcher_tests
-                 mmrl_env_tests mmrl_realdata_tests)
+                 mmrl_env_tests mmrl_realdata_tests mmrl_import_tests mmrl_debian_bvh_check)
         select=(-LE "^(ppo|cli)$") ;;
   tsan) flags="-fsanitize=thread -fno-omit-frame-pointer"
         targets=(mmrl_search_tests)

@@ -23,8 +23,7 @@ test(`soak: ${seconds} s of mode switches, speed changes and clicks, no error, b
   const { page, problems } = await openPage(env, 'crowd=50');
   await waitReady(page);
   const cdp = await page.context().newCDPSession(page);
-  const modes = ['crowd', 'plane'];
-  if (await page.evaluate(() => window.__mmrl.obstaclesAvailable())) modes.push('obstacles');
+  const modes = ['crowd', 'plane', 'obstacles'];
   const speeds = [1, 4, 0.5, 8, 2];
   // A first segment warms up (every mode's buffers allocated once), then memory is measured.
   const segments = Math.max(2, Math.round(seconds / 10));
