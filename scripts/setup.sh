@@ -17,6 +17,7 @@ APT_PACKAGES=(
   chromium                          # browser tests (playwright-core drives it; never downloads a browser)
   gnuplot-nox                       # training curves as PNG/SVG
   assimp-testmodels                 # public BVH files the importer is checked on (tests/external)
+  clang libclang-rt-14-dev llvm     # fuzzers (libFuzzer) and sanitizer builds (ASan, UBSan, TSan); llvm-symbolizer
 )
 
 missing=()

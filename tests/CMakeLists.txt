@@ -10,6 +10,7 @@ add_library(mmrl_catch_main STATIC catch_main.cpp)
 target_link_libraries(mmrl_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(mmrl_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+mmrl_add_tests(io DEPS mmrl_io)
 mmrl_add_tests(anim DEPS mmrl_anim)
 mmrl_add_tests(bvh DEPS mmrl_bvh)
 mmrl_add_tests(synth DEPS mmrl_synth)
@@ -38,6 +39,10 @@ if(MMRL_BUILD_NATIVE)
   add_test(NAME "bench train --seeds and experiment ablation over 2 ranks give one process's runs"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/spread_runs_cli.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/spread_runs_cli)
   set_tests_properties("bench train --seeds and experiment ablation over 2 ranks give one process's runs" PROPERTIES TIMEOUT 300)
+  # The CLI as a user runs it: bad options and paths, kill -9 at every file write.
+  mmrl_add_tests(cli DEPS mmrl_onnx mmrl_core)
+  target_compile_definitions(mmrl_cli_tests PRIVATE MMRL_CLI="$<TARGET_FILE:mmrl>")
+  add_dependencies(mmrl_cli_tests mmrl)
 endif()
 
 # Public BVH files from Debian packages (scripts/setup.sh installs assimp-testmodels); skipped without them.

@@ -3,6 +3,9 @@
 // ranks of a job (--nproc / --rank ...) the seeds' runs are spread over the ranks, or with
 // --data-parallel each seed's run is one data-parallel run over all of them (rank 0 evaluates),
 // and the traffic per iteration and per update is printed too: the figures a scaling estimate needs.
+// Run idle and with the other cores busy (--load), since a shared machine is the usual case.
+#include <signal.h>
+#include <sys/wait.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +24,7 @@
 #include "shared/anim/rng.h"
 #include "native/cli/bench_app.h"
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/cli/rank_runs.h"
 #include "native/eval/evaluate.h"
 #include "native/tasks/task_env.h"
@@ -30,12 +35,13 @@ namespace {
 using namespace mmrl;
 
 struct BenchArgs {
-  int seeds = 3, eval_every = 1, threads = 2;
+  int seeds = 3, eval_every = 1, threads = 2, torch_threads = 1;
+  std::string load = "both";
   int64_t steps = 0;
   bool full = false, data_parallel = false;
   std::string config, db, cache = "runs/.cache";
   std::vector<std::string> sets;
-  CLI::Option* threads_opt = nullptr;
+  CLI::Option *threads_opt = nullptr, *torch_threads_opt = nullptr;
   cli::DistArgs dist;
 };
 
@@ -73,6 +79,31 @@ double env_only_steps_per_second(tasks::BatchEnv& batch, int steps) {
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return static_cast<double>(steps) * n / sec;
 }
+
+// The other cores made busy, as a build beside the training does: one spinning child process per core
+// but one. Killed when the scope ends.
+class BusyCores {
+ public:
+  explicit BusyCores(int n) {
+    for (int i = 0; i < n; ++i) {
+      const pid_t pid = ::fork();
+      if (pid == 0) {
+        for (volatile unsigned long k = 0;; k = k + 1) {
+        }
+      }
+      if (pid > 0) pids_.push_back(pid);
+    }
+  }
+  ~BusyCores() {
+    for (pid_t pid : pids_) ::kill(pid, SIGKILL);
+    for (pid_t pid : pids_) ::waitpid(pid, nullptr, 0);
+  }
+  BusyCores(const BusyCores&) = delete;
+  BusyCores& operator=(const BusyCores&) = delete;
+
+ private:
+  std::vector<pid_t> pids_;
+};
 
 // One seed's run to the first iteration that solves all fixed episodes (or the budget), and what
 // this rank's collectives cost on the way (data-parallel: comm set; rank 0 evaluates, all stop).
@@ -186,9 +217,12 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
   if (!a.config.empty()) base = ppo::load_config(a.config);
   if (a.steps > 0) base.total_steps = a.steps;
   if (a.threads_opt->count()) base.threads = a.threads;
+  if (a.torch_threads_opt->count()) base.torch_threads = a.torch_threads;
   for (const auto& s : a.sets) ppo::apply_override(base, s);
   ppo::validate(base);
   if (a.seeds <= 0 || a.eval_every <= 0) throw std::runtime_error("bench train: --seeds and --eval-every must be > 0");
+  if (a.load != "both" && a.load != "idle" && a.load != "loaded")
+    throw std::runtime_error("bench train: --load must be both, idle or loaded");
   const int W = job.world_size();
   const bool lead = job.rank() == 0, dp = a.data_parallel && job.comm();
   if (dp) ppo::rank_envs(base, W);  // refuses a split that does not divide, on every rank
@@ -203,66 +237,79 @@ void run_bench(const BenchArgs& a, cli::RankJob& job) {
                               : dp   ? ", data-parallel over " + std::to_string(W) + " ranks of " +
                                          std::to_string(base.num_envs / W) + " envs"
                                      : ", seeds spread over " + std::to_string(W) + " ranks";
-    std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d threads, budget %lld steps, eval %d episodes every %d it"
+    std::printf("config: %s, %d envs x %d steps, hidden %d %s, %d torch threads, budget %lld steps, eval %d episodes every %d it"
                 "%s\n",
-                base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.threads,
+                base.env.c_str(), base.num_envs, base.rollout_steps, base.hidden, base.activation.c_str(), base.torch_threads,
                 static_cast<long long>(base.total_steps), base.eval_episodes, a.eval_every, ranks.c_str());
     std::fflush(stdout);
   }
 
-  std::vector<SeedRun> runs;
-  auto seed_config = [&](int k) {
-    ppo::PpoConfig c = base;
-    c.seed = base.seed + k;
-    return c;
-  };
-  if (dp) {
-    for (int k = 0; k < a.seeds; ++k) runs.push_back(run_seed(seed_config(k), db, index, a, job.comm()));
-  } else {
-    std::vector<SeedRun> own(static_cast<size_t>(a.seeds));  // the seeds this rank ran, whole
-    const std::vector<std::string> texts = cli::spread_runs(job, "bench-train/seed", a.seeds, [&](int k) {
-      const SeedRun& r = own[static_cast<size_t>(k)] = run_seed(seed_config(k), db, index, a, nullptr);
-      return nlohmann::json{r.hit_steps, r.hit_seconds, r.steps, r.seconds}.dump();
-    });
-    for (int k = 0; k < a.seeds; ++k) {
-      if (k % W == job.rank()) {
-        runs.push_back(own[static_cast<size_t>(k)]);
+  // Idle, then with every other core busy (as when a build runs beside the training).
+  auto measure = [&](const std::string& phase) {
+    std::vector<SeedRun> runs;
+    auto seed_config = [&](int k) {
+      ppo::PpoConfig c = base;
+      c.seed = base.seed + k;
+      return c;
+    };
+    if (dp) {
+      for (int k = 0; k < a.seeds; ++k) runs.push_back(run_seed(seed_config(k), db, index, a, job.comm()));
+    } else {
+      std::vector<SeedRun> own(static_cast<size_t>(a.seeds));  // the seeds this rank ran, whole
+      const std::vector<std::string> texts = cli::spread_runs(job, "bench-train/" + phase + "/seed", a.seeds, [&](int k) {
+        const SeedRun& r = own[static_cast<size_t>(k)] = run_seed(seed_config(k), db, index, a, nullptr);
+        return nlohmann::json{r.hit_steps, r.hit_seconds, r.steps, r.seconds}.dump();
+      });
+      for (int k = 0; k < a.seeds; ++k) {
+        if (k % W == job.rank()) {
+          runs.push_back(own[static_cast<size_t>(k)]);
+          continue;
+        }
+        if (texts[k].empty()) continue;  // another rank's seed, on a rank > 0
+        const nlohmann::json j = nlohmann::json::parse(texts[k]);
+        SeedRun r;
+        r.hit_steps = j.at(0).get<int64_t>(), r.hit_seconds = j.at(1).get<double>();
+        r.steps = j.at(2).get<int64_t>(), r.seconds = j.at(3).get<double>();
+        runs.push_back(r);
+      }
+    }
+    if (dp) print_traffic(runs, *job.comm());  // collective
+    if (!lead) return;
+    std::vector<double> solved_steps, solved_seconds, rates;
+    int unsolved = 0;
+    for (const SeedRun& r : runs) {
+      rates.push_back(r.steps / r.seconds);
+      if (r.hit_steps < 0) {
+        ++unsolved;
         continue;
       }
-      if (texts[k].empty()) continue;  // another rank's seed, on a rank > 0
-      const nlohmann::json j = nlohmann::json::parse(texts[k]);
-      SeedRun r;
-      r.hit_steps = j.at(0).get<int64_t>(), r.hit_seconds = j.at(1).get<double>();
-      r.steps = j.at(2).get<int64_t>(), r.seconds = j.at(3).get<double>();
-      runs.push_back(r);
+      solved_steps.push_back(static_cast<double>(r.hit_steps));
+      solved_seconds.push_back(r.hit_seconds);
     }
+    if (!solved_steps.empty())
+      std::printf("median over %zu solved seeds: %.0f steps, %.2f s training to 100%%  (%d of %d seeds unsolved)\n",
+                  solved_steps.size(), median(solved_steps), median(solved_seconds), unsolved, a.seeds);
+    else
+      std::printf("no seed reached 100%%\n");
+    double rollout = 0, update = 0;  // rank 0's own runs
+    int iterations = 0;
+    for (const SeedRun& r : runs) rollout += r.rollout, update += r.update, iterations += r.iterations;
+    if (iterations > 0)
+      std::printf("per iteration (rank 0's runs): %.3f s rollout, %.3f s update\n", rollout / iterations, update / iterations);
+    std::printf("training throughput: median %.0f steps/s over the seeds (%d rank(s) x %d torch thread(s)%s)\n", median(rates),
+                W, base.torch_threads, dp ? ", one run" : W > 1 ? ", a run each" : "");
+  };
+  const int busy = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  if (a.load != "loaded") {
+    if (lead) std::printf("-- idle\n");
+    measure("idle");
   }
-  if (dp) print_traffic(runs, *job.comm());  // collective
+  if (a.load != "idle") {
+    if (lead) std::printf("-- loaded: %d other core(s) kept busy by spinning processes\n", busy);
+    BusyCores load(busy);
+    measure("loaded");
+  }
   if (!lead) return;
-  std::vector<double> solved_steps, solved_seconds, rates;
-  int unsolved = 0;
-  for (const SeedRun& r : runs) {
-    rates.push_back(r.steps / r.seconds);
-    if (r.hit_steps < 0) {
-      ++unsolved;
-      continue;
-    }
-    solved_steps.push_back(static_cast<double>(r.hit_steps));
-    solved_seconds.push_back(r.hit_seconds);
-  }
-  if (!solved_steps.empty())
-    std::printf("median over %zu solved seeds: %.0f steps, %.2f s training to 100%%  (%d of %d seeds unsolved)\n",
-                solved_steps.size(), median(solved_steps), median(solved_seconds), unsolved, a.seeds);
-  else
-    std::printf("no seed reached 100%%\n");
-  double rollout = 0, update = 0;  // rank 0's own runs
-  int iterations = 0;
-  for (const SeedRun& r : runs) rollout += r.rollout, update += r.update, iterations += r.iterations;
-  if (iterations > 0)
-    std::printf("per iteration (rank 0's runs): %.3f s rollout, %.3f s update\n", rollout / iterations, update / iterations);
-  std::printf("training throughput: median %.0f steps/s over the seeds (%d rank(s) x %d thread(s)%s)\n", median(rates),
-              W, base.threads, dp ? ", one run" : W > 1 ? ", a run each" : "");
-
   auto batch = tasks::make_task_batch(base.env, db, index, base.num_envs);
   std::printf("env-only throughput: %.0f steps/s (%d envs, random actions)\n",
               env_only_steps_per_second(*batch, 300), base.num_envs);
@@ -275,13 +322,18 @@ mmrl::cli::Registrar reg("bench_train", [](CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* bench = mmrl::cli::bench_app(app);
   CLI::App* cmd = bench->add_subcommand("train", "Steps and seconds until PPO solves all fixed plane episodes");
-  cmd->add_option("--seeds", a->seeds, "seeds (config seed, +1, ...)")->capture_default_str();
-  cmd->add_option("--steps", a->steps, "step budget per seed (default: the config's)");
-  a->threads_opt = cmd->add_option("--threads", a->threads, "torch threads (default: the config's)");
-  cmd->add_option("--eval-every", a->eval_every, "iterations between evaluations")->capture_default_str();
+  cmd->add_option("--seeds", a->seeds, "seeds (config seed, +1, ...)")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100));
+  cmd->add_option("--steps", a->steps, "step budget per seed (default: the config's)")->check(mmrl::cli::in_range<int64_t>(1, ppo::kMaxTotalSteps));
+  a->threads_opt = cmd->add_option("--threads", a->threads, "teacher worker threads (default: the config's)")
+                       ->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  a->torch_threads_opt = cmd->add_option("--torch-threads", a->torch_threads, "torch threads (default: the config's)")
+                             ->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
+  cmd->add_option("--eval-every", a->eval_every, "iterations between evaluations")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000000));
   cmd->add_flag("--full", a->full, "keep training after 100% (default: stop at the first)");
   cmd->add_flag("--data-parallel", a->data_parallel,
                 "over ranks: each seed is one data-parallel run over all of them (default: seeds spread over the ranks)");
+  cmd->add_option("--load", a->load, "both: idle, then with the other cores busy; or idle / loaded only")
+      ->capture_default_str();
   cmd->add_option("--config", a->config, "JSON config")->check(CLI::ExistingFile);
   cmd->add_option("--set", a->sets, "override a config key: --set key=value");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")

@@ -16,6 +16,7 @@
 #include "native/ppo/ppo_loss.h"
 #include "native/ppo/teacher.h"
 #include "shared/anim/rng.h"
+#include "shared/io/atomic_file.h"
 
 namespace mmrl::ppo {
 namespace {
@@ -493,7 +494,7 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env, std::sh
   m.offset = m.rank * m.n;
   m.d = m.env->observation_size();
   m.T = config.rollout_steps;
-  torch::set_num_threads(config.threads);
+  torch::set_num_threads(config.torch_threads);
   torch::manual_seed(config.seed);
   m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std);
   m.optimizer = std::make_unique<torch::optim::Adam>(
@@ -656,10 +657,10 @@ void Trainer::Impl::write_state(torch::serialize::OutputArchive& archive) const 
 void Trainer::save_checkpoint(const std::string& path) const {
   torch::serialize::OutputArchive archive;
   impl_->write_state(archive);
-  // Write then rename, so an interrupted save never leaves a half checkpoint behind.
-  const std::string tmp = path + ".tmp";
-  archive.save_to(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write checkpoint " + path);
+  // Write then rename (io::write_file_atomic), so an interrupted save never leaves a half checkpoint behind.
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  io::write_file_atomic(path, bytes.str());
 }
 
 PpoConfig Trainer::checkpoint_config(const std::string& path) {

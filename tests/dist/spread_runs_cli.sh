@@ -9,7 +9,7 @@ rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 cache=(--cache "$work/cache")
 
-bench=(bench train --seeds 2 --steps 4096 --threads 1 --set eval_episodes=10 "${cache[@]}")
+bench=(bench train --load idle --seeds 2 --steps 4096 --threads 1 --set eval_episodes=10 "${cache[@]}")
 "$mmrl" "${bench[@]}" > "$work/bench1.out" 2>&1 || { cat "$work/bench1.out"; fail "bench train, 1 process"; }
 "$mmrl" "${bench[@]}" --nproc 2 > "$work/bench2.out" 2>&1 || { cat "$work/bench2.out"; fail "bench train --nproc 2"; }
 grep -q "seeds spread over 2 ranks" "$work/bench2.out" || fail "bench train --nproc 2 did not spread the seeds"

@@ -45,7 +45,7 @@ grep -q "rank 1" "$work/k.out" || { cat "$work/k.out"; fail "rank 0's message do
 echo "killed rank 1: rank 0 stopped after ${took} s (exit $rc): $(grep -m1 "rank 1" "$work/k.out")"
 
 # The benchmark over 2 ranks runs and prints its traffic figures (a smoke test: no timing asserted).
-"$mmrl" bench train --data-parallel --nproc 2 --threads 1 --seeds 1 --steps 2048 --cache "$work/cache" \
+"$mmrl" bench train --load idle --data-parallel --nproc 2 --threads 1 --seeds 1 --steps 2048 --cache "$work/cache" \
   --set num_envs=32 --set eval_episodes=10 \
   > "$work/bench.out" 2>&1 || { cat "$work/bench.out"; fail "bench train --data-parallel"; }
 grep -q "^rank 1 per iteration: 56 collectives" "$work/bench.out" ||

@@ -4,6 +4,7 @@ import * as ort from 'onnxruntime-web/wasm';
 import ortMjs from 'onnxruntime-web/ort-wasm-simd-threaded.mjs?url';
 import ortWasm from 'onnxruntime-web/ort-wasm-simd-threaded.wasm?url';
 import { onnxMetadata } from './onnx_metadata.js';
+import { verifyWeightsChecksum } from './onnx_checksum.js';
 
 let configured = false;
 function configure(base) {
@@ -54,6 +55,12 @@ export async function loadPolicy(url, obsSize, base = document.baseURI, expect =
   }
   let meta;
   try { meta = onnxMetadata(bytes); } catch (e) { throw new Error(`policy ${url} is not a valid ONNX model (${e.message})`); }
+  // Damaged weights are often still a valid model: only their checksum tells.
+  try {
+    verifyWeightsChecksum(bytes, `policy ${url}`);
+  } catch (e) {
+    throw new Error(`${e.message}; not loaded`);
+  }
   if (expect.task && meta.env && meta.env !== expect.task)
     throw new Error(`policy ${url} was trained for the ${meta.env} task, not ${expect.task}`);
   if (expect.databaseId && meta.database_id && meta.database_id !== expect.databaseId)
