@@ -1,4 +1,5 @@
 # Data flows one way: anim -> bvh -> synth -> db -> search -> matcher -> env.
+# quality measures what the matcher plays (native eval and the wasm Character feed it).
 mmrl_add_module(anim)
 mmrl_add_module(bvh DEPS mmrl_anim)
 mmrl_add_module(synth DEPS mmrl_bvh)
@@ -6,6 +7,7 @@ mmrl_add_module(db DEPS mmrl_synth)
 mmrl_add_module(search DEPS mmrl_db)
 mmrl_add_module(matcher DEPS mmrl_search)
 mmrl_add_module(env DEPS mmrl_matcher)
+mmrl_add_module(quality DEPS mmrl_env)
 
 add_library(mmrl_core INTERFACE)
-target_link_libraries(mmrl_core INTERFACE mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env)
+target_link_libraries(mmrl_core INTERFACE mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env mmrl_quality)

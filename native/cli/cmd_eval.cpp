@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "native/cli/commands.h"
 #include "native/onnx/onnx_controller.h"
 #include "native/ppo/baseline_controller.h"
@@ -15,7 +17,11 @@
 #include "native/ppo/search_controller.h"
 #include "native/ppo/run_database.h"
 #include "native/ppo/task_env.h"
+#include "native/quality/quality_eval.h"
+#include "native/quality/full_pose_env.h"
 #include "shared/env/curriculum.h"
+#include "shared/quality/captured_reference.h"
+#include "shared/quality/quality_format.h"
 
 namespace {
 
@@ -30,6 +36,7 @@ struct EvalArgs {
   uint64_t noise_seed = 1;
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
+  bool quality = true;      // plane: the motion-quality report (native/quality/quality_eval.h)
 };
 
 void run_eval(const EvalArgs& a) {
@@ -80,7 +87,24 @@ void run_eval(const EvalArgs& a) {
                 100.0 * replaced / std::max(1L, steps));
   }
   std::printf("  eval wall time    %.2f s\n", r.seconds);
-  if (!a.json.empty()) std::ofstream(a.json) << ppo::eval_json(label, r) << "\n";
+  nlohmann::json out = nlohmann::json::parse(ppo::eval_json(label, r));
+  if (a.quality && env == "plane") {
+    quality::QualityEvalOptions qo;
+    qo.episodes = a.episodes;
+    qo.seed = a.seed;
+    const quality::QualityEvalResult q =
+        quality::evaluate_quality(quality::full_pose_env_maker(env, db, index), controller, qo);
+    const MotionQuality data = captured_quality(db).report();
+    std::printf("%s", format_quality_table({{policy ? "policy" : a.controller, &q.motion, &q.arrival},
+                                            {"data as captured", &data, nullptr}})
+                          .c_str());
+    std::printf("  quality wall time %.2f s (%.0f s after each success under the arrival rule)\n", q.seconds,
+                qo.after_success);
+    out["quality"] = nlohmann::json::parse(motion_quality_json(q.motion));
+    out["arrival"] = nlohmann::json::parse(arrival_summary_json(q.arrival));
+    out["data_as_captured"] = nlohmann::json::parse(motion_quality_json(data));
+  }
+  if (!a.json.empty()) std::ofstream(a.json) << out.dump(2) << "\n";
 }
 
 mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
@@ -113,6 +137,7 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
   cmd->add_option("--json", a->json, "also write the figures as JSON here");
+  cmd->add_flag("!--no-quality", a->quality, "plane: skip the motion-quality report (a second pass with the full pose)");
   cmd->callback([a] { run_eval(*a); });
 });
 

@@ -17,13 +17,17 @@ bool begin_matching_step(const Database& db, const Matcher& matcher, const float
   return true;
 }
 
-void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const StepInfo& info,
-                         const char* task) {
+void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const float* query27,
+                         const StepInfo& info, const char* task) {
   if (info.action_invalid) return;
   if (result.frame < 0 || result.frame >= db.frames)
     throw std::runtime_error(std::string(task) + "::end_step: search returned no valid frame (" +
                              std::to_string(result.frame) + ")");
-  if (result.frame != matcher.frame()) matcher.transition_to(result.frame);
+  // The batched search knows nothing of the frame playing: one that would rewind the clip is
+  // replaced by the best frame the matcher may go to.
+  const int frame = matcher.rewind_exclusion().contains(result.frame) ? matcher.search_excluding_rewinds(query27).frame
+                                                                      : result.frame;
+  if (frame >= 0 && frame != matcher.frame()) matcher.transition_to(frame);
 }
 
 }  // namespace mmrl

@@ -2,6 +2,7 @@
 // with collision checks, and the hit reward.
 #include "shared/env/obstacle_env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -205,13 +206,14 @@ bool ObstacleEnv::begin_step(const float* action, float* query27, StepInfo& info
     pending_hits_ = 0;
     return false;
   }
+  std::copy(query27, query27 + feature::kDims, query_);
   // Hits are judged where the action is given: the obstacles as the policy sensed them.
   pending_hits_ = count_hits(t);
   return true;
 }
 
 void ObstacleEnv::end_step(const SearchResult& result, StepInfo& info) {
-  apply_search_result(*db_, matcher_, result, info, "ObstacleEnv");
+  apply_search_result(*db_, matcher_, result, query_, info, "ObstacleEnv");
   info.hits = info.action_invalid ? 0 : pending_hits_;
   // Frame by frame, so a collision in the middle of the step is not missed.
   const int frames = std::max(1, static_cast<int>(std::lround(config_.step_seconds * db_->fps)));

@@ -96,6 +96,7 @@ class ObstacleEnv : public Env {
   Vec3 goal_ = Vec3::Zero();
   int t_ = 0;
   int pending_hits_ = 0;  // of the action given in begin_step
+  float query_[feature::kDims] = {};  // begin_step's query, for end_step
 };
 
 }  // namespace mmrl

@@ -1,6 +1,7 @@
 // The plane target-location task: reset, observation, the split step, reward and termination.
 #include "shared/env/plane_env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -83,11 +84,13 @@ void PlaneEnv::observe(float* obs) const {
 
 bool PlaneEnv::begin_step(const float* action, float* query27, StepInfo& info) {
   float t[ActionLayout::kSize];
-  return begin_matching_step(*db_, matcher_, action, t, query27, info);
+  if (!begin_matching_step(*db_, matcher_, action, t, query27, info)) return false;
+  std::copy(query27, query27 + feature::kDims, query_);
+  return true;
 }
 
 void PlaneEnv::end_step(const SearchResult& result, StepInfo& info) {
-  apply_search_result(*db_, matcher_, result, info, "PlaneEnv");
+  apply_search_result(*db_, matcher_, result, query_, info, "PlaneEnv");
   matcher_.advance(config_.step_seconds);
   ++t_;
   // Ground distance only: the goal lies on the plane and the root stays at y = 0.

@@ -59,6 +59,7 @@ class PlaneEnv : public Env {
   Matcher matcher_;
   ObservationLayout layout_;
   std::vector<int> start_frames_;  // searchable frames: reset picks one
+  float query_[feature::kDims] = {};  // begin_step's query, for end_step
   Vec3 goal_ = Vec3::Zero();
   int t_ = 0;
 };
@@ -68,10 +69,11 @@ bool sanitize_action(const Database& db, const float* in12, float* out12);
 
 // The two halves of an RL step that every task shares. begin: sanitize the action into t12 and
 // build the query [c now, t]; false (info.action_invalid) when rejected. end: check the searched
-// frame and transition to it (nothing for a rejected action); `task` names the env in errors.
+// frame and transition to it (nothing for a rejected action); a frame the matcher may not go back
+// to (Matcher::rewind_exclusion) is searched again with `query27`; `task` names the env in errors.
 bool begin_matching_step(const Database& db, const Matcher& matcher, const float* action, float* t12,
                          float* query27, StepInfo& info);
-void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const StepInfo& info,
-                         const char* task);
+void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const float* query27,
+                         const StepInfo& info, const char* task);
 
 }  // namespace mmrl

@@ -1,5 +1,6 @@
 #include "shared/matcher/matcher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -115,7 +116,7 @@ SearchResult Matcher::search_with(const float* trajectory12) {
     current_cost = feature_cost(db_->feature(frame_), q);
     current = {frame_, current_cost - config_.transition_cost_bias};
   }
-  SearchResult best = index_->search(q, current);
+  SearchResult best = index_->search(q, current, rewind_exclusion());
   search_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++searches_;
   search_timer_ = 0.0f;
@@ -126,6 +127,15 @@ SearchResult Matcher::search_with(const float* trajectory12) {
                         std::abs(best.frame - frame_) <= kAdjacentFrames;
   if (!adjacent) transition_to(best.frame);
   return best;
+}
+
+FrameExclusion Matcher::rewind_exclusion() const {
+  const FrameRange r = clip_range_of(*db_, frame_);
+  return {std::max(r.start, frame_ - kRewindFrames), frame_};
+}
+
+SearchResult Matcher::search_excluding_rewinds(const float* query27) const {
+  return index_->search(query27, SearchResult{}, rewind_exclusion());
 }
 
 void Matcher::transition_to(int frame) {
@@ -178,8 +188,10 @@ void Matcher::next_frame() {
   const bool at_clip_end = frame_ + 1 >= r.stop;
   if (!at_clip_end) ++frame_;
   search_timer_ += 1.0f / db_->fps;
-  // Past the searchable part of a clip (or at its last frame) a search is forced.
-  const bool forced = at_clip_end || !db_->searchable[frame_];
+  // At a clip's last frame a search is forced. (Its last second is not searchable, its trajectory
+  // running past the end, but it plays on: a search forced where that part begins returned a frame
+  // just played, and a transition to the last searchable frame was undone one frame later.)
+  const bool forced = at_clip_end;
   const bool due = config_.search_interval > 0.0f && has_trajectory_ &&
                    search_timer_ >= config_.search_interval - 0.5f / db_->fps;
   if (forced || due) search_with(has_trajectory_ ? trajectory_.data() : db_->feature(frame_) + feature::kTrajectoryBegin);
@@ -197,6 +209,10 @@ void Matcher::advance(float dt) {
     if (frame_fraction_ >= 1.0f - kFrameEps) {
       frame_fraction_ = 0.0f;
       next_frame();
+      if (frame_listener_.fn) {
+        if (config_.full_pose) update_pose();
+        frame_listener_.fn(*this);
+      }
     }
   }
   if (config_.full_pose) update_pose();

@@ -2,6 +2,7 @@
 // The motion-matching controller: plays database frames, searches with
 // [c of the frame now playing, trajectory t given from outside], jumps to the best
 // frame with inertialized transitions, and integrates root motion into a world transform.
+#include <functional>
 #include <vector>
 
 #include "shared/search/search.h"
@@ -17,6 +18,11 @@ struct MatcherConfig {
 
 class Matcher {
  public:
+  // A search never returns a frame of the clip playing that lies less than this many frames behind
+  // the frame playing: going back there replays what was just shown (a loop; the frozen glide was
+  // a search returning the frame just played on every frame: the pose held, the root glided on).
+  static constexpr int kRewindFrames = 60;
+
   Matcher(const Database& db, const SearchIndex& index, MatcherConfig config = {});
 
   // Starts playing `frame` with the root at `position` facing `yaw` (radians about +Y; 0 = +Z).
@@ -28,11 +34,20 @@ class Matcher {
   SearchResult search_and_transition(const float* trajectory12);
   // Transitions to a chosen frame (the batched path: search done elsewhere). No-op for the frame playing.
   void transition_to(int frame);
+  // The frames a search may not return now (kRewindFrames); a search done elsewhere that returned
+  // one of them is done again with search_excluding_rewinds (same query, no transition).
+  FrameExclusion rewind_exclusion() const;
+  SearchResult search_excluding_rewinds(const float* query27) const;
 
   // Advances by dt seconds (frames at the database rate). With full_pose the pose output updates.
   // With search_interval > 0 and a trajectory set via set_trajectory, searches automatically.
   void advance(float dt);
   void set_trajectory(const float* trajectory12);  // used by automatic searches
+  // Called after every database frame played (each 1/60 s of advance), with the pose of that
+  // frame when full_pose: what a viewer sees, for measuring it (shared/quality). Empty: none.
+  // A copy of the matcher (a look-ahead) does not inherit it.
+  using FrameListener = std::function<void(const Matcher&)>;
+  void set_frame_listener(FrameListener listener) { frame_listener_.fn = std::move(listener); }
 
   int frame() const { return frame_; }
   const Vec3& root_position() const { return root_position_; }
@@ -83,6 +98,12 @@ class Matcher {
   std::vector<Quat> world_rotations_;
   int searches_ = 0, transitions_ = 0;
   double search_seconds_ = 0.0;
+  struct ListenerSlot {  // not copied with the matcher
+    FrameListener fn;
+    ListenerSlot() = default;
+    ListenerSlot(const ListenerSlot&) {}
+    ListenerSlot& operator=(const ListenerSlot&) { return *this; }
+  } frame_listener_;
 };
 
 }  // namespace mmrl

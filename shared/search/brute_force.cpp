@@ -4,6 +4,10 @@
 namespace mmrl {
 
 SearchResult search_brute_force(const Database& db, const float* query27) {
+  return search_brute_force(db, query27, FrameExclusion{});
+}
+
+SearchResult search_brute_force(const Database& db, const float* query27, FrameExclusion exclude) {
   search_detail::check_database(db);
   search_detail::check_query(query27);
   SearchResult best;
@@ -19,10 +23,11 @@ SearchResult search_brute_force(const Database& db, const float* query27) {
         c[k] += t * t;
       }
     for (int k = 0; k < 4; ++k)
-      if (db.searchable[f + k] && c[k] < best.cost) best = {f + k, c[k]};  // strict: first of ties wins
+      if (db.searchable[f + k] && !exclude.contains(f + k) && c[k] < best.cost)
+        best = {f + k, c[k]};  // strict: first of ties wins
   }
   for (int f = n4; f < db.frames; ++f) {
-    if (!db.searchable[f]) continue;
+    if (!db.searchable[f] || exclude.contains(f)) continue;
     float c = feature_cost(db.feature(f), query27);
     if (c < best.cost) best = {f, c};
   }

@@ -119,6 +119,7 @@ struct Query {
   Box q;
   const float* q27;
   SearchResult best;
+  FrameExclusion exclude;
 
   void accumulate(const float* data, float* acc, int d0, int d1) const {
     for (int d = d0; d < d1; ++d) {
@@ -142,7 +143,8 @@ struct Query {
     accumulate(data, acc, kEarlyExitDim, kDims);
     const int* frames = &impl.leaf_frames[static_cast<size_t>(leaf) * kLeaf];
     for (int p = 0; p < kLeaf; ++p)
-      if (frames[p] >= 0 && (acc[p] < best.cost || (acc[p] == best.cost && frames[p] < best.frame)))
+      if (frames[p] >= 0 && !exclude.contains(frames[p]) &&
+          (acc[p] < best.cost || (acc[p] == best.cost && frames[p] < best.frame)))
         best = {frames[p], acc[p]};
   }
 
@@ -181,6 +183,10 @@ SearchIndex::SearchIndex(const Database& db) : db_(&db) {
 SearchResult SearchIndex::search(const float* query27) const { return search(query27, SearchResult{}); }
 
 SearchResult SearchIndex::search(const float* query27, SearchResult initial) const {
+  return search(query27, initial, FrameExclusion{});
+}
+
+SearchResult SearchIndex::search(const float* query27, SearchResult initial, FrameExclusion exclude) const {
   if (!impl_) throw std::logic_error("SearchIndex: not built (default-constructed)");
   search_detail::check_query(query27);
   if (initial.frame >= 0) {
@@ -188,7 +194,7 @@ SearchResult SearchIndex::search(const float* query27, SearchResult initial) con
     if (!std::isfinite(initial.cost)) initial.cost = feature_cost(db_->feature(initial.frame), query27);
   }
   if (impl_->nodes.empty()) return initial;
-  Query s{*impl_, Box::Zero(), query27, initial};
+  Query s{*impl_, Box::Zero(), query27, initial, exclude};
   for (int d = 0; d < kDims; ++d) s.q[d] = query27[d];
   if (box_cost(*impl_, 0, s.q) <= s.best.cost) s.visit(0);
   return s.best;

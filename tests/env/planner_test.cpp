@@ -59,9 +59,9 @@ TEST_CASE("planner: walks round a disc the straight-line baseline walks into", "
 TEST_CASE("planner: steps aside from a disc coming at the character", "[env][planner]") {
   auto scene = [] {
     ObstacleEnv env = blocked_scene();
-    // The goal is 5 m ahead; a disc comes head-on along the character's line at 1 m/s, so walking
-    // straight meets it about 4 m out, before the goal.
-    env.set_scene({disc(Vec2(0.0f, 7.5f), 0.5f, Vec2(0.0f, -1.0f))}, Vec3(0.0f, 0.0f, 5.0f));
+    // The goal is 5 m ahead; a disc comes head-on along the character's line at 1.5 m/s, so walking
+    // straight meets it about 3.5 m out, well before the goal.
+    env.set_scene({disc(Vec2(0.0f, 7.5f), 0.5f, Vec2(0.0f, -1.5f))}, Vec3(0.0f, 0.0f, 5.0f));
     return env;
   };
   ObstacleEnv straight = scene();

@@ -51,12 +51,18 @@ TEST_CASE("a clip end forces a search, so playback never runs past it", "[matche
     c.full_pose = full;
     Matcher m(db, index, c);
     m.reset(0, Vec3::Zero(), 0);
+    int jumps = 0;
     for (int i = 0; i < 60 * 20; ++i) {
+      const int before = m.frame();
       m.advance(1.0f / 60.0f);
-      REQUIRE(db.searchable[m.frame()]);
+      // The clip's last, unsearchable second plays on to its last frame; then a search jumps.
+      const bool next_in_clip = m.frame() == before + 1 && db.clip_of(m.frame()) == db.clip_of(before);
+      REQUIRE((next_in_clip || before == db.range_stops[db.clip_of(before)] - 1));
+      jumps += !next_in_clip;
     }
-    CHECK(m.searches() >= 20 * 60 / 340);
-    CHECK(m.transitions() == m.searches());  // from a non-searchable frame every search jumps
+    CHECK(m.searches() >= 20 * 60 / 400);
+    CHECK(m.transitions() == m.searches());  // from a clip's last frame every search jumps
+    CHECK(jumps == m.transitions());
   }
 }
 

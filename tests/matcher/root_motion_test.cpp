@@ -28,7 +28,7 @@ TEST_CASE("constant local velocity moves the root along its facing", "[matcher]"
   Matcher m(db, index, no_auto_search());
   const float yaw = 0.5f;
   for (float step : {1.0f / 60.0f, 1.0f / 144.0f, 1.0f}) {
-    m.reset(300, Vec3(1, 0, 2), yaw);  // 300: close to the clip end, so forced searches happen too
+    m.reset(350, Vec3(1, 0, 2), yaw);  // 350: close to the clip end (400), so forced searches happen too
     for (float t = 0; t < 1.0f - 1e-4f; t += step) m.advance(step);
     Vec3 expected = Vec3(1, 0, 2) + Vec3(std::sin(yaw), 0, std::cos(yaw));
     INFO("step " << step);

@@ -163,3 +163,20 @@ TEST_CASE("no searchable frames gives no result", "[search]") {
   CHECK(index.search(db.feature(0)).frame == -1);
   CHECK(search_brute_force(db, db.feature(0)).frame == -1);
 }
+
+TEST_CASE("an excluded range of frames is never returned, and the rest is searched exactly", "[search]") {
+  Database db = test::feature_database(3000, FeatureKind::Clustered, 4);
+  SearchIndex index(db);
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 500; ++i) {
+    const int f = static_cast<int>(rng() % db.frames);
+    // Every frame's own feature, with that frame and its neighbours excluded (the matcher's rewind window).
+    const FrameExclusion ex{std::max(0, f - 60), f + 1};
+    const SearchResult ref = search_brute_force(db, db.feature(f), ex);
+    const SearchResult got = index.search(db.feature(f), SearchResult{}, ex);
+    REQUIRE(ref.frame >= 0);
+    REQUIRE_FALSE(ex.contains(ref.frame));
+    REQUIRE_FALSE(ex.contains(got.frame));
+    REQUIRE(got.cost == Approx(ref.cost).margin(1e-5));
+  }
+}

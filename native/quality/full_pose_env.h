@@ -1,0 +1,13 @@
+#pragma once
+// The task envs as the page plays them: full pose on (the pose is what quality is measured on).
+// Root motion and searches are those of the fast path, so the episodes are the same.
+#include "native/ppo/task_env.h"
+#include "shared/env/plane_env.h"
+
+namespace mmrl::quality {
+
+// "plane" (with `plane` as its config) or "obstacles" (level 10); throws on other names.
+ppo::EnvMaker full_pose_env_maker(const std::string& env_name, const Database& db, const SearchIndex& index,
+                                  const PlaneEnvConfig& plane = {});
+
+}  // namespace mmrl::quality

@@ -1,0 +1,38 @@
+#pragma once
+// Fixed evaluation episodes measured for motion quality: every env plays with its full pose, each
+// played frame goes through a QualityMeter and an ArrivalTracker, and once an episode reaches its
+// target it goes on for `after_success` seconds under the arrival rule (shared/env/arrival.h), as
+// the page plays it, so overshoot and coming to rest are measured. Episode i is reset with
+// mt19937_64(seed + i): the same episodes as ppo::evaluate (VecEnv seeds env i with seed + i), so
+// success and time to target agree with it.
+#include <vector>
+
+#include "native/ppo/evaluate.h"
+#include "native/ppo/task_env.h"
+#include "shared/env/arrival.h"
+#include "shared/quality/arrival_tracker.h"
+#include "shared/quality/motion_quality.h"
+
+namespace mmrl::quality {
+
+struct QualityEvalOptions {
+  int episodes = 100;
+  uint64_t seed = 1000003;
+  float after_success = 3.0f;  // s played under the arrival rule after success
+  ArrivalRule arrival;
+  ArrivalConfig arrival_config;
+  QualityThresholds thresholds;
+};
+
+struct QualityEvalResult {
+  MotionQuality motion;
+  ArrivalSummary arrival;
+  std::vector<ArrivalRun> runs;  // per episode
+  double seconds = 0;            // wall time
+};
+
+// `make` must build envs with a target and MatcherConfig::full_pose on.
+QualityEvalResult evaluate_quality(const ppo::EnvMaker& make, const ppo::Controller& controller,
+                                   const QualityEvalOptions& options);
+
+}  // namespace mmrl::quality
