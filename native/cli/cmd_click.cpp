@@ -12,7 +12,7 @@
 
 #include "native/cli/commands.h"
 #include "native/onnx/onnx_policy.h"
-#include "native/ppo/run_database.h"
+#include "native/tasks/run_database.h"
 #include "shared/env/arrival.h"
 #include "shared/env/baseline.h"
 #include "shared/env/plane_env.h"
@@ -34,7 +34,7 @@ struct ClickArgs {
 void run_click(const ClickArgs& a) {
   if (a.policy.empty() == a.controller.empty()) throw std::runtime_error("click: give exactly one of --policy or --controller baseline");
   if (!a.controller.empty() && a.controller != "baseline") throw std::runtime_error("click: the only controller is 'baseline'");
-  const Database db = ppo::run_database(a.db, a.cache);
+  const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
   PlaneEnvConfig config;
   config.matcher.full_pose = true;

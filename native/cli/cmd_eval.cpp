@@ -9,16 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "native/cli/commands.h"
-#include "native/onnx/onnx_controller.h"
-#include "native/ppo/baseline_controller.h"
-#include "native/ppo/eval_report.h"
-#include "native/ppo/noisy_controller.h"
-#include "native/ppo/planner_controller.h"
-#include "native/ppo/search_controller.h"
-#include "native/ppo/run_database.h"
-#include "native/ppo/task_env.h"
-#include "native/quality/quality_eval.h"
-#include "native/quality/full_pose_env.h"
+#include "native/eval/onnx_controller.h"
+#include "native/eval/baseline_controller.h"
+#include "native/eval/eval_report.h"
+#include "native/eval/noisy_controller.h"
+#include "native/eval/planner_controller.h"
+#include "native/eval/search_controller.h"
+#include "native/tasks/run_database.h"
+#include "native/tasks/task_env.h"
+#include "native/eval/quality_eval.h"
+#include "native/eval/full_pose_env.h"
 #include "shared/env/curriculum.h"
 #include "shared/quality/captured_reference.h"
 #include "shared/quality/quality_format.h"
@@ -36,7 +36,7 @@ struct EvalArgs {
   uint64_t noise_seed = 1;
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
-  bool quality = true;      // plane: the motion-quality report (native/quality/quality_eval.h)
+  bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
 };
 
 void run_eval(const EvalArgs& a) {
@@ -51,34 +51,34 @@ void run_eval(const EvalArgs& a) {
     throw std::runtime_error("eval: unknown controller '" + a.controller + "' (known: baseline, planner)");
   }
   if (env.empty()) env = a.controller == "planner" ? "obstacles" : "plane";
-  const Database db = ppo::run_database(a.db, a.cache);
+  const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
-  auto batch = ppo::make_task_batch(env, db, index, a.episodes, {true, false});
+  auto batch = tasks::make_task_batch(env, db, index, a.episodes, {true, false});
   batch->set_level(kCurriculumMaxLevel);
-  ppo::Controller controller;
+  eval::Controller controller;
   std::string label;
   if (policy) {
     policy->check_compatible(env, batch->observation_layout_json(), db.id);
-    controller = onnx_policy::onnx_controller(*policy);
+    controller = eval::onnx_controller(*policy);
     label = a.policy;
   } else {
-    controller = a.controller == "planner" ? ppo::planner_controller(a.planner) : ppo::baseline_controller();
+    controller = a.controller == "planner" ? eval::planner_controller(a.planner) : eval::baseline_controller();
     label = a.controller;
   }
-  controller = ppo::with_action_noise(std::move(controller), a.action_noise, a.noise_seed);
+  controller = eval::with_action_noise(std::move(controller), a.action_noise, a.noise_seed);
   if (a.action_noise > 0) label += " + action noise " + std::to_string(a.action_noise);
-  auto search_log = std::make_shared<ppo::SearchLog>();
+  auto search_log = std::make_shared<eval::SearchLog>();
   if (a.proposals > 0) {
     if (env != "obstacles") throw std::runtime_error("eval: --proposals needs the obstacle task");
     ProposalSearchConfig search = a.search;
     search.proposals = a.proposals;
     search.look.horizon = a.planner.horizon;
-    controller = ppo::with_proposal_search(std::move(controller), search, a.noise_seed, search_log);
+    controller = eval::with_proposal_search(std::move(controller), search, a.noise_seed, search_log);
     label += " + search of " + std::to_string(a.proposals) + " proposals";
   }
-  const ppo::EvalResult r = ppo::evaluate(*batch, controller, a.seed, batch->step_seconds());
-  std::printf("%s", ppo::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
+  const eval::EvalResult r = eval::evaluate(*batch, controller, a.seed, batch->step_seconds());
+  std::printf("%s", eval::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
   if (a.proposals > 0) {
     long steps = 0;
     for (int len : r.lengths) steps += len;
@@ -87,13 +87,13 @@ void run_eval(const EvalArgs& a) {
                 100.0 * replaced / std::max(1L, steps));
   }
   std::printf("  eval wall time    %.2f s\n", r.seconds);
-  nlohmann::json out = nlohmann::json::parse(ppo::eval_json(label, r));
+  nlohmann::json out = nlohmann::json::parse(eval::eval_json(label, r));
   if (a.quality && env == "plane") {
-    quality::QualityEvalOptions qo;
+    eval::QualityEvalOptions qo;
     qo.episodes = a.episodes;
     qo.seed = a.seed;
-    const quality::QualityEvalResult q =
-        quality::evaluate_quality(quality::full_pose_env_maker(env, db, index), controller, qo);
+    const eval::QualityEvalResult q =
+        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
     const MotionQuality data = captured_quality(db).report();
     std::printf("%s", format_quality_table({{policy ? "policy" : a.controller, &q.motion, &q.arrival},
                                             {"data as captured", &data, nullptr}})
@@ -113,13 +113,13 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
   cmd->add_option("--controller", a->controller, "built-in controller: baseline, or planner (obstacles; looks ahead in a copy of the env)");
   cmd->add_option("--planner-horizon", a->planner.horizon, "planner: steps simulated per candidate")
-      ->capture_default_str();
+      ->capture_default_str()->group("Experiment tools");
   cmd->add_option("--planner-headings", a->planner.heading_offsets_deg, "planner: heading offsets from the goal bearing, degrees")
-      ->delimiter(',');
-  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',');
-  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)");
-  cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still");
-  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)");
+      ->delimiter(',')->group("Experiment tools");
+  cmd->add_option("--planner-speeds", a->planner.speeds, "planner: speeds tried per heading, m/s")->delimiter(',')->group("Experiment tools");
+  cmd->add_option("--planner-momentum", a->planner.momentum, "planner: bonus for keeping the current heading (m, < 1)")->group("Experiment tools");
+  cmd->add_flag("--planner-static", a->planner.assume_static, "planner: simulate the obstacles as standing still")->group("Experiment tools");
+  cmd->add_option("--planner-sight", a->planner.sight, "planner: only simulate obstacles within this many metres (0: all)")->group("Experiment tools");
   cmd->add_option("--proposals", a->proposals,
                   "obstacles: search at run time among the action and K-1 samples around it: the action is played "
                   "if it survives a look-ahead of --planner-horizon steps, else the best-scoring sample "
@@ -129,8 +129,8 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--episodes", a->episodes, "episodes")->capture_default_str();
   cmd->add_option("--action-noise", a->action_noise,
                   "add Gaussian noise to every action: std in units of each dim's half range (the policy's unit space)")
-      ->capture_default_str();
-  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str();
+      ->capture_default_str()->group("Experiment tools");
+  cmd->add_option("--noise-seed", a->noise_seed, "seed of the action noise")->capture_default_str()->group("Experiment tools");
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str();
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")

@@ -40,8 +40,8 @@ void check_roles(const RoleMap& r, int J) {
   for (const Need& n : need)
     if (n.index < 0 || n.index >= J) missing += (missing.empty() ? "" : ", ") + std::string(n.name);
   if (!missing.empty()) throw std::invalid_argument("build_database: roles missing or out of range: " + missing);
-  for (int t : {r.left_toe, r.right_toe, r.spine, r.head, r.left_knee, r.right_knee})
-    if (t >= J) throw std::invalid_argument("build_database: a role index is out of range");
+  for (int RoleMap::*f : role_fields())
+    if (r.*f >= J) throw std::invalid_argument("build_database: a role index is out of range");
 }
 
 void check_clip(const Clip& c, int J, float fps) {
@@ -59,11 +59,7 @@ int shift(int role) { return role >= 0 ? role + 1 : -1; }
 
 RoleMap shifted(const RoleMap& r) {
   RoleMap s;
-  s.hips = shift(r.hips), s.spine = shift(r.spine), s.head = shift(r.head);
-  s.left_upper_leg = shift(r.left_upper_leg), s.left_knee = shift(r.left_knee);
-  s.left_foot = shift(r.left_foot), s.left_toe = shift(r.left_toe);
-  s.right_upper_leg = shift(r.right_upper_leg), s.right_knee = shift(r.right_knee);
-  s.right_foot = shift(r.right_foot), s.right_toe = shift(r.right_toe);
+  for (int RoleMap::*f : role_fields()) s.*f = shift(r.*f);
   return s;
 }
 
@@ -80,7 +76,7 @@ FootPoints foot_points(const std::vector<Vec3>& P, int frames, int J, int foot, 
 
 // Appends one clip: simulation root, local pose, root motion, contacts.
 void append_clip(Database& db, const Skeleton& src, const RoleMap& roles, const Clip& clip,
-                 const DatabaseBuildOptions& o) {
+                 const DatabaseBuildOptions& o, bool* running) {
   const int SJ = src.size(), J = SJ + 1, F = clip.frames;
   std::vector<Vec3> P(static_cast<size_t>(F) * SJ);
   std::vector<Quat> R(static_cast<size_t>(F) * SJ);
@@ -117,9 +113,13 @@ void append_clip(Database& db, const Skeleton& src, const RoleMap& roles, const 
     // unlike acos(w) in quat_log.
     db.root_angular_velocities.push_back(Vec3(0.0f, heading_of(inv * root.rotations[a + 1]) * clip.fps, 0.0f));
   }
-  auto c = compute_contacts(foot_points(P, F, SJ, roles.left_foot, roles.left_toe),
-                            foot_points(P, F, SJ, roles.right_foot, roles.right_toe), clip.fps, o.contact_height,
-                            o.contact_speed, 2 * static_cast<int>(std::lround(0.5f * o.contact_filter_seconds * clip.fps)) + 1);
+  double path = 0;
+  for (int f = 1; f < F; ++f) path += (root.positions[f] - root.positions[f - 1]).norm();
+  const float mean_speed = F > 1 ? static_cast<float>(path * clip.fps / (F - 1)) : 0.0f;
+  auto c = clip_contacts(foot_points(P, F, SJ, roles.left_foot, roles.left_toe),
+                         foot_points(P, F, SJ, roles.right_foot, roles.right_toe), clip.fps, o.contact_height,
+                         o.contact_speed, 2 * static_cast<int>(std::lround(0.5f * o.contact_filter_seconds * clip.fps)) + 1,
+                         mean_speed, running);
   db.contacts.insert(db.contacts.end(), c.begin(), c.end());
   db.frames += F;
   (void)J;
@@ -170,7 +170,8 @@ void normalize_all(Database& db, const std::vector<float>& raw) {
 
 }  // namespace
 
-Database build_database(const Motion& motion, const RoleMap& roles, const DatabaseBuildOptions& options) {
+Database build_database(const Motion& motion, const RoleMap& roles, const DatabaseBuildOptions& options,
+                        const std::vector<ClipProvenance>* provenance) {
   const Skeleton& src = motion.skeleton;
   check_skeleton(src);
   const int SJ = src.size();
@@ -179,6 +180,9 @@ Database build_database(const Motion& motion, const RoleMap& roles, const Databa
   const float fps = motion.clips[0].fps;
   if (!(fps > 0.0f)) throw std::invalid_argument("build_database: clip fps must be positive");
   for (const Clip& c : motion.clips) check_clip(c, SJ, fps);
+  if (provenance && provenance->size() != motion.clips.size())
+    throw std::invalid_argument("build_database: provenance has " + std::to_string(provenance->size()) +
+                                " entries for " + std::to_string(motion.clips.size()) + " clips");
   for (float w : options.block_weights)
     if (!(w > 0.0f) || !std::isfinite(w)) throw std::invalid_argument("build_database: block weights must be > 0");
 
@@ -198,13 +202,23 @@ Database build_database(const Motion& motion, const RoleMap& roles, const Databa
   size_t total = 0;
   for (const Clip& c : motion.clips) total += static_cast<size_t>(c.frames) * (options.mirror ? 2 : 1);
   db.rotations.reserve(total * (SJ + 1));
-  for (const Clip& c : motion.clips) append_clip(db, src, roles, c, options);
+  std::vector<char> running;  // per appended clip: its contacts needed the running criterion (contacts.h)
+  bool r = false;
+  for (const Clip& c : motion.clips) append_clip(db, src, roles, c, options, &r), running.push_back(r);
   if (options.mirror)
     for (const Clip& c : motion.clips) {
       Clip m = mirror_clip(src, c);
       m.name = c.name + "_mirror";
-      append_clip(db, src, roles, m, options);
+      append_clip(db, src, roles, m, options, &r);
+      running.push_back(r);
     }
+
+  if (provenance) {
+    db.provenance = *provenance;
+    if (options.mirror) db.provenance.insert(db.provenance.end(), provenance->begin(), provenance->end());
+    for (size_t c = 0; c < running.size(); ++c)
+      if (running[c]) db.provenance[c].notes.push_back("contacts: short running stances, found by horizontal foot speed");
+  }
 
   db.searchable.assign(db.frames, 0);
   const int ahead = feature::kTrajectoryOffsets[2];
