@@ -23,11 +23,9 @@ void apply_search_result(const Database& db, Matcher& matcher, const SearchResul
   if (result.frame < 0 || result.frame >= db.frames)
     throw std::runtime_error(std::string(task) + "::end_step: search returned no valid frame (" +
                              std::to_string(result.frame) + ")");
-  // The batched search knows nothing of the frame playing: one that would rewind the clip is
-  // replaced by the best frame the matcher may go to.
-  const int frame = matcher.rewind_exclusion().contains(result.frame) ? matcher.search_excluding_rewinds(query27).frame
-                                                                      : result.frame;
-  if (frame >= 0 && frame != matcher.frame()) matcher.transition_to(frame);
+  // The batched search knows nothing of the frame playing: the matcher decides as its own search
+  // does (no rewind, the frame playing kept when nothing beats it).
+  matcher.take_search_result(result, query27);
 }
 
 }  // namespace mmrl

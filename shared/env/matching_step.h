@@ -15,9 +15,9 @@ bool sanitize_action(const Database& db, const float* in12, float* out12);
 // (info.action_invalid) when it is rejected.
 bool begin_matching_step(const Database& db, const Matcher& matcher, const float* action, float* t12,
                          float* query27, StepInfo& info);
-// start_step: check the searched frame and transition to it (nothing for a rejected action); a
-// frame the matcher may not go back to (Matcher::rewind_exclusion) is searched again with `query27`;
-// `task` names the env in errors.
+// start_step: check the searched frame and let the matcher take it as its own search would
+// (Matcher::take_search_result with `query27`: no rewind, no transition to a frame next to the one
+// playing); nothing for a rejected action; `task` names the env in errors.
 void apply_search_result(const Database& db, Matcher& matcher, const SearchResult& result, const float* query27,
                          const StepInfo& info, const char* task);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -78,6 +79,8 @@ void Matcher::reset(int frame, const Vec3& position, float yaw) {
   search_timer_ = 0.0f;
   root_position_ = position;
   root_rotation_ = quat_from_heading(yaw);
+  root_velocity_offset_ = Vec3::Zero();
+  yaw_rate_offset_ = 0.0f;
   has_trajectory_ = false;
   searches_ = transitions_ = 0;
   search_seconds_ = 0.0;
@@ -121,6 +124,19 @@ SearchResult Matcher::search_with(const float* trajectory12) {
   ++searches_;
   search_timer_ = 0.0f;
   if (best.frame == frame_) best.cost = current_cost;
+  return finish_search(best);
+}
+
+SearchResult Matcher::take_search_result(SearchResult best, const float* query27) {
+  if (best.frame >= 0 && rewind_exclusion().contains(best.frame)) best = search_excluding_rewinds(query27);
+  if (db_->searchable[frame_]) {
+    const float current_cost = feature_cost(db_->feature(frame_), query27);
+    if (!(best.cost < current_cost - config_.transition_cost_bias)) best = {frame_, current_cost};
+  }
+  return finish_search(best);
+}
+
+SearchResult Matcher::finish_search(const SearchResult& best) {
   if (best.frame < 0 || best.frame == frame_) return best;
   const FrameRange r = clip_range_of(*db_, frame_);
   const bool adjacent = db_->searchable[frame_] && best.frame >= r.start && best.frame < r.stop &&
@@ -144,6 +160,11 @@ void Matcher::transition_to(int frame) {
                             std::to_string(db_->frames) + ")");
   if (frame == frame_) return;
   if (config_.full_pose) inertialize_to(frame);
+  if (config_.root_halflife > 0.0f) {
+    // What the root was doing (with what was still fading) minus what the destination does.
+    root_velocity_offset_ += root_rotation_ * (db_->root_velocities[frame_] - db_->root_velocities[frame]);
+    yaw_rate_offset_ += db_->root_angular_velocities[frame_].y() - db_->root_angular_velocities[frame].y();
+  }
   frame_ = frame;
   ++transitions_;
   if (config_.full_pose) update_pose();
@@ -176,10 +197,19 @@ void Matcher::decay_offsets(float dt) {
 void Matcher::step_root(float dt) {
   // Local velocities; midpoint rotation keeps curved paths accurate at any step size.
   const Vec3& v = db_->root_velocities[frame_];
-  const Vec3& w = db_->root_angular_velocities[frame_];
-  const Quat half = quat_from_scaled_angle_axis(w * (0.5f * dt));
+  Vec3 turn = db_->root_angular_velocities[frame_] * dt;
+  Vec3 offset_step = Vec3::Zero();
+  if (config_.root_halflife > 0.0f) {
+    // Exponential fade of the offsets, integrated exactly over dt.
+    const float lambda = 0.69314718f / config_.root_halflife, k = std::exp(-lambda * dt);
+    offset_step = root_velocity_offset_ * ((1.0f - k) / lambda);
+    turn.y() += yaw_rate_offset_ * ((1.0f - k) / lambda);
+    root_velocity_offset_ *= k;
+    yaw_rate_offset_ *= k;
+  }
+  const Quat half = quat_from_scaled_angle_axis(turn * 0.5f);
   const Quat mid = root_rotation_ * half;
-  root_position_ += mid * (v * dt);
+  root_position_ += mid * (v * dt) + offset_step;
   root_rotation_ = (mid * half).normalized();
 }
 

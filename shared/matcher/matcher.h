@@ -14,6 +14,9 @@ struct MatcherConfig {
   float inertialize_halflife = 0.1f;  // seconds
   bool full_pose = true;              // false: fast path, only root + frame index advance
   float transition_cost_bias = 0.0f;  // a search must beat the current frame's cost by this much
+  // > 0: at a transition the root's velocity and turning rate carry on from the source frame's and
+  // fade to the destination's with this halflife (seconds), as the pose does; 0: they jump.
+  float root_halflife = 0.0f;
 };
 
 class Matcher {
@@ -38,6 +41,11 @@ class Matcher {
   // one of them is done again with search_excluding_rewinds (same query, no transition).
   FrameExclusion rewind_exclusion() const;
   SearchResult search_excluding_rewinds(const float* query27) const;
+  // The batched path: `best` is the best frame anywhere for `query27` (searched elsewhere). Decides
+  // as search_and_transition does: a rewind is searched again without those frames; the frame
+  // playing is kept if it is searchable and `best` does not beat it by transition_cost_bias, or if
+  // `best` lies at most kAdjacentFrames from it in its clip; else it transitions. Returns the result.
+  SearchResult take_search_result(SearchResult best, const float* query27);
 
   // Advances by dt seconds (frames at the database rate). With full_pose the pose output updates.
   // With search_interval > 0 and a trajectory set via set_trajectory, searches automatically.
@@ -75,6 +83,7 @@ class Matcher {
   void step_root(float dt);         // integrates the playing frame's root velocities for dt
   void next_frame();                // one database frame on, with forced/automatic searches
   SearchResult search_with(const float* trajectory12);
+  SearchResult finish_search(const SearchResult& best);  // keep playing (adjacent) or transition
   void inertialize_to(int frame);   // full path: offsets absorb the jump to `frame`
   void decay_offsets(float dt);
 
@@ -86,6 +95,8 @@ class Matcher {
   float search_timer_ = 0.0f;    // seconds since the last search
   Vec3 root_position_ = Vec3::Zero();
   Quat root_rotation_ = Quat::Identity();
+  Vec3 root_velocity_offset_ = Vec3::Zero();  // world m/s still to fade (root_halflife)
+  float yaw_rate_offset_ = 0.0f;              // rad/s still to fade
   std::vector<float> trajectory_;
   bool has_trajectory_ = false;
   // Inertialization offsets per joint (Holden's decaying spring offsets); joint 1 carries the
