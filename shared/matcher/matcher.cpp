@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -79,8 +78,6 @@ void Matcher::reset(int frame, const Vec3& position, float yaw) {
   search_timer_ = 0.0f;
   root_position_ = position;
   root_rotation_ = quat_from_heading(yaw);
-  root_velocity_offset_ = Vec3::Zero();
-  yaw_rate_offset_ = 0.0f;
   has_trajectory_ = false;
   searches_ = transitions_ = 0;
   search_seconds_ = 0.0;
@@ -160,11 +157,6 @@ void Matcher::transition_to(int frame) {
                             std::to_string(db_->frames) + ")");
   if (frame == frame_) return;
   if (config_.full_pose) inertialize_to(frame);
-  if (config_.root_halflife > 0.0f) {
-    // What the root was doing (with what was still fading) minus what the destination does.
-    root_velocity_offset_ += root_rotation_ * (db_->root_velocities[frame_] - db_->root_velocities[frame]);
-    yaw_rate_offset_ += db_->root_angular_velocities[frame_].y() - db_->root_angular_velocities[frame].y();
-  }
   frame_ = frame;
   ++transitions_;
   if (config_.full_pose) update_pose();
@@ -197,19 +189,10 @@ void Matcher::decay_offsets(float dt) {
 void Matcher::step_root(float dt) {
   // Local velocities; midpoint rotation keeps curved paths accurate at any step size.
   const Vec3& v = db_->root_velocities[frame_];
-  Vec3 turn = db_->root_angular_velocities[frame_] * dt;
-  Vec3 offset_step = Vec3::Zero();
-  if (config_.root_halflife > 0.0f) {
-    // Exponential fade of the offsets, integrated exactly over dt.
-    const float lambda = 0.69314718f / config_.root_halflife, k = std::exp(-lambda * dt);
-    offset_step = root_velocity_offset_ * ((1.0f - k) / lambda);
-    turn.y() += yaw_rate_offset_ * ((1.0f - k) / lambda);
-    root_velocity_offset_ *= k;
-    yaw_rate_offset_ *= k;
-  }
-  const Quat half = quat_from_scaled_angle_axis(turn * 0.5f);
+  const Vec3& w = db_->root_angular_velocities[frame_];
+  const Quat half = quat_from_scaled_angle_axis(w * (0.5f * dt));
   const Quat mid = root_rotation_ * half;
-  root_position_ += mid * (v * dt) + offset_step;
+  root_position_ += mid * (v * dt);
   root_rotation_ = (mid * half).normalized();
 }
 

@@ -14,9 +14,6 @@ struct MatcherConfig {
   float inertialize_halflife = 0.1f;  // seconds
   bool full_pose = true;              // false: fast path, only root + frame index advance
   float transition_cost_bias = 0.0f;  // a search must beat the current frame's cost by this much
-  // > 0: at a transition the root's velocity and turning rate carry on from the source frame's and
-  // fade to the destination's with this halflife (seconds), as the pose does; 0: they jump.
-  float root_halflife = 0.0f;
 };
 
 class Matcher {
@@ -95,8 +92,6 @@ class Matcher {
   float search_timer_ = 0.0f;    // seconds since the last search
   Vec3 root_position_ = Vec3::Zero();
   Quat root_rotation_ = Quat::Identity();
-  Vec3 root_velocity_offset_ = Vec3::Zero();  // world m/s still to fade (root_halflife)
-  float yaw_rate_offset_ = 0.0f;              // rad/s still to fade
   std::vector<float> trajectory_;
   bool has_trajectory_ = false;
   // Inertialization offsets per joint (Holden's decaying spring offsets); joint 1 carries the
