@@ -1,5 +1,6 @@
 #include "shared/env/goal_task.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -96,11 +97,13 @@ void GoalTask::observe_character_and_goal(float* obs, float goal_obs_scale) cons
 }
 
 bool GoalTask::begin_step(const float* action, float* query27, StepInfo& info) {
-  return begin_matching_step(*db_, matcher_, action, action_, query27, info);
+  if (!begin_matching_step(*db_, matcher_, action, action_, query27, info)) return false;
+  std::copy(query27, query27 + feature::kDims, query_);
+  return true;
 }
 
 void GoalTask::start_step(const SearchResult& result, StepInfo& info) {
-  apply_search_result(*db_, matcher_, result, info, task_);
+  apply_search_result(*db_, matcher_, result, query_, info, task_);
   frames_.start();
 }
 

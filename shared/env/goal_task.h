@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "shared/db/features.h"
 #include "shared/env/matching_step.h"
 
 namespace mmrl {
@@ -62,6 +63,7 @@ class GoalTask : public Env {
   float step_seconds_;
   StepFrames frames_;
   float action_[ActionLayout::kSize] = {};  // the sanitized action of the step playing
+  float query_[feature::kDims] = {};        // its query, for start_step
   Vec3 goal_ = Vec3::Zero();
   int t_ = 0;
 };
