@@ -66,6 +66,7 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
 }  // namespace
 
 void validate(const ObstacleEnvConfig& c) { checked(c); }
+ObservationLayout obstacle_observation_layout(const ObstacleEnvConfig& c) { return obstacle_layout(checked(c)); }
 
 ObstacleEnv::ObstacleEnv(const Database& db, const SearchIndex& index, ObstacleEnvConfig config)
     : GoalTask(db, index, checked(config).matcher, config.step_seconds, "ObstacleEnv"), config_(config) {

@@ -27,6 +27,8 @@ struct ObstacleEnvConfig {
 };
 
 void validate(const ObstacleEnvConfig& c);  // throws std::invalid_argument with the reason
+// The task's observation layout (what its policies take; a crowd member observes the same).
+ObservationLayout obstacle_observation_layout(const ObstacleEnvConfig& c);
 
 // Observation: [c (15), g (2, goal x,z in root frame * goal_obs_scale), o (sensor.size(), sensor.h)].
 // Step: the searched frame plays for step_seconds frame by frame; obstacles move with it and after
