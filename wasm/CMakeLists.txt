@@ -5,7 +5,7 @@
 # so the core libraries get -fexceptions too, not only the bindings.
 # MMRL_WASM_SIMD (e.g. -msimd128) lets clang vectorize the search loops with wasm SIMD.
 set(MMRL_WASM_SIMD "-msimd128" CACHE STRING "wasm SIMD flags for the core")
-foreach(lib mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env mmrl_pose)
+foreach(lib mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env mmrl_pose mmrl_crowd)
   if(TARGET ${lib})
     get_target_property(_type ${lib} TYPE)
     if(_type STREQUAL "STATIC_LIBRARY")

@@ -4,6 +4,7 @@
 
 #include <emscripten/bind.h>
 
+#include "shared/pose/skinning.h"
 #include "wasm/character.h"
 #include "wasm/handles.h"
 #include "wasm/js_arrays.h"
@@ -72,6 +73,77 @@ val baseline_action(const CharacterHandle& h) {
     float a[ActionLayout::kSize];
     get(h).baseline_action(a);
     return float32_copy(a, ActionLayout::kSize);
+  });
+}
+
+val steering_action(const CharacterHandle& h, float vx, float vz, float fx, float fz) {
+  return guard([&] {
+    float a[ActionLayout::kSize];
+    get(h).steering_action(vx, vz, fx, fz, a);
+    return float32_copy(a, ActionLayout::kSize);
+  });
+}
+
+val skin(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& s = get(h).skin();
+    return view_of(s.data(), s.size());
+  });
+}
+void set_foot_lock(const CharacterHandle& h, bool on) { guard([&] { get(h).set_foot_lock(on); }); }
+bool foot_lock(const CharacterHandle& h) { return guard([&] { return get(h).display().foot_lock(); }); }
+val shown_positions(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& p = get(h).display().positions();
+    return view_of(p[0].data(), p.size() * 3);
+  });
+}
+
+// {played, shown}: foot skate (cm per frame) of the animation as played and of the pose shown, and samples.
+val foot_skate(const CharacterHandle& h) {
+  return guard([&] {
+    const DisplayPose& d = get(h).display();
+    val out = val::object();
+    out.set("played", d.skate_played().mean_cm_per_frame());
+    out.set("shown", d.skate_shown().mean_cm_per_frame());
+    out.set("samples", d.skate_shown().samples());
+    return out;
+  });
+}
+void clear_foot_skate(const CharacterHandle& h) { guard([&] { get(h).clear_foot_skate(); }); }
+
+val blocks_of(const BlockCosts& b) { return float32_copy(b.data(), b.size()); }
+
+// {query, candidates: [{frame, cost, blocks}], ghosts: Float32Array k * joints * 12}
+val inspect(const CharacterHandle& h, int k, int min_gap) {
+  return guard([&] {
+    Character& ch = get(h);
+    const std::vector<Candidate> cands = ch.candidates(k, min_gap);
+    val out = val::object();
+    out.set("query", float32_copy(ch.last_query(), feature::kDims));
+    val list = val::array();
+    const size_t per = static_cast<size_t>(ch.matcher().database().joints()) * kSkinFloats;
+    std::vector<float> ghosts(per * cands.size());
+    for (size_t i = 0; i < cands.size(); ++i) {
+      val c = val::object();
+      c.set("frame", cands[i].frame);
+      c.set("cost", cands[i].cost);
+      c.set("blocks", blocks_of(cands[i].blocks));
+      list.call<void>("push", c);
+      ch.frame_skin(cands[i].frame, &ghosts[per * i]);
+    }
+    out.set("candidates", list);
+    out.set("ghosts", float32_copy(ghosts.data(), ghosts.size()));
+    return out;
+  });
+}
+
+// Per-block costs of any frame against the last query (the frame playing, say).
+val frame_blocks(const CharacterHandle& h, int frame) {
+  return guard([&] {
+    const Database& db = get(h).matcher().database();
+    if (frame < 0 || frame >= db.frames) throw std::out_of_range("frameBlocks: frame out of range");
+    return blocks_of(block_costs(get(h).last_query(), db.feature(frame)));
   });
 }
 
@@ -156,6 +228,15 @@ EMSCRIPTEN_BINDINGS(mmrl_character) {
       .function("act", &act)
       .function("searchProposals", &search_proposals)
       .function("baselineAction", &baseline_action)
+      .function("steeringAction", &steering_action)
+      .function("skin", &skin)
+      .function("setFootLock", &set_foot_lock)
+      .function("footLock", &foot_lock)
+      .function("shownPositions", &shown_positions)
+      .function("footSkate", &foot_skate)
+      .function("clearFootSkate", &clear_foot_skate)
+      .function("inspect", &inspect)
+      .function("frameBlocks", &frame_blocks)
       .function("playFrame", &play_frame)
       .function("stepping", &stepping)
       .function("frameSeconds", &frame_seconds)

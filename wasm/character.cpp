@@ -5,13 +5,16 @@
 #include <stdexcept>
 
 #include "shared/db/features.h"
+#include "shared/db/database_pose.h"
 #include "shared/env/action_codec.h"
+#include "shared/env/steering.h"
+#include "shared/pose/skinning.h"
 
 namespace mmrl {
 
 Character::Character(std::shared_ptr<const Database> db, std::shared_ptr<const SearchIndex> index,
                      const std::string& mode, uint64_t seed)
-    : db_(std::move(db)), index_(std::move(index)), mode_(mode) {
+    : db_(std::move(db)), index_(std::move(index)), mode_(mode), display_(*db_) {
   if (mode == "plane") {
     PlaneEnvConfig config;
     config.matcher.full_pose = true;  // the page shows the pose; the trainer uses the fast path
@@ -39,6 +42,9 @@ void Character::reset(uint64_t seed) {
   steps_ = 0;
   last_search_us_ = last_lookahead_us_ = 0.0;
   proposal_rng_.seed(seed ^ 0x9e3779b97f4a7c15ull);
+  has_query_ = false;
+  display_.reset();
+  display_.update(matcher(), 0.0f);
 }
 
 void Character::set_goal(float x, float z) {
@@ -61,6 +67,8 @@ Character::ActResult Character::act(const float* action12) {
   if (env_->begin_step(action12, query, step_)) {
     const auto t0 = std::chrono::steady_clock::now();
     s = index_->search(query);
+    std::copy(query, query + feature::kDims, last_query_);
+    has_query_ = true;
     last_search_us_ = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   }
   env_->start_step(s, step_);
@@ -73,7 +81,9 @@ Character::ActResult Character::act(const float* action12) {
 
 bool Character::play_frame() {
   if (!stepping_) throw std::logic_error("playFrame: no step is playing (act first)");
-  if (!env_->play_frame(step_)) return false;
+  const bool over = env_->play_frame(step_);
+  display_.update(matcher(), frame_seconds());
+  if (!over) return false;
   stepping_ = false;
   last_ = step_;
   ++steps_;
@@ -94,6 +104,38 @@ int Character::search_proposals(const float* action12, int proposals, float std_
 }
 
 void Character::baseline_action(float* out12) const { mmrl::baseline_action(matcher(), goal(), baseline_, out12); }
+
+void Character::steering_action(float vx, float vz, float fx, float fz, float* out12) const {
+  mmrl::steering_action(matcher(), Vec2(vx, vz), Vec2(fx, fz), baseline_, out12);
+}
+
+const std::vector<float>& Character::skin() {
+  skin_.resize(static_cast<size_t>(db_->joints()) * kSkinFloats);
+  display_.write_skin(skin_.data());
+  return skin_;
+}
+
+const float* Character::last_query() const {
+  if (!has_query_) throw std::logic_error("inspect: nothing has been searched yet (act first)");
+  return last_query_;
+}
+
+std::vector<Candidate> Character::candidates(int k, int min_gap) const {
+  if (k < 1 || k > 64) throw std::invalid_argument("inspect: k must be in 1..64");
+  return best_candidates(*db_, last_query(), k, min_gap);
+}
+
+void Character::frame_skin(int frame, float* out) const {
+  if (frame < 0 || frame >= db_->frames) throw std::out_of_range("frameSkin: frame out of range");
+  const int J = db_->joints();
+  std::vector<Vec3> P(J);
+  std::vector<Quat> R(J);
+  database_global_pose(*db_, frame, true, P.data(), R.data());
+  const Quat q = matcher().root_rotation();
+  const Vec3 t = matcher().root_position();
+  for (int j = 0; j < J; ++j) P[j] = q * P[j] + t, R[j] = (q * R[j]).normalized();
+  skin_matrices(display_.rest(), P.data(), R.data(), out);
+}
 
 void Character::trajectory_world(const float* action12, float* out12) const {
   for (int i = 0; i < ActionLayout::kSize; ++i)

@@ -9,10 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "shared/db/features.h"
 #include "shared/env/baseline.h"
 #include "shared/env/obstacle_env.h"
 #include "shared/env/plane_env.h"
 #include "shared/env/proposal_search.h"
+#include "shared/pose/display_pose.h"
+#include "shared/search/candidates.h"
 
 namespace mmrl {
 
@@ -48,10 +51,24 @@ class Character {
   int search_proposals(const float* action12, int proposals, float std_unit, float* out12);
   double last_lookahead_micros() const { return last_lookahead_us_; }
   void baseline_action(float* out12) const;
+  // The steering controller (shared/env/steering.h): desired world velocity (x, z) m/s and facing (x, z).
+  void steering_action(float vx, float vz, float fx, float fz, float* out12) const;
   // 3 future ground points (x,z) then 3 facing directions (x,z), in world, for an action.
   void trajectory_world(const float* action12, float* out12) const;
 
   const Matcher& matcher() const { return env_->matcher(); }
+  // The pose shown (shared/pose/display_pose.h): the animation with the feet locked on contacts (switchable).
+  const DisplayPose& display() const { return display_; }
+  void set_foot_lock(bool on) { display_.set_foot_lock(on); }
+  void clear_foot_skate() { display_.clear_skate(); }
+  const std::vector<float>& skin();  // joints * kSkinFloats, of the pose shown
+
+  // The inspector: the query of the last search, and its k best candidates (shared/search/candidates.h),
+  // `min_gap` frames apart within a clip. Throws before the first search.
+  const float* last_query() const;
+  std::vector<Candidate> candidates(int k, int min_gap) const;
+  // Skinning matrices of database frame `frame` placed on the character's root now (a ghost pose).
+  void frame_skin(int frame, float* out) const;
   float speed() const;          // m/s, root speed of the frame playing
   float goal_distance() const;  // m, on the ground
   Vec3 goal() const;
@@ -74,6 +91,10 @@ class Character {
   double last_search_us_ = 0.0, last_lookahead_us_ = 0.0;
   std::mt19937_64 proposal_rng_;  // the search's samples; seeded by reset
   BaselineConfig baseline_;
+  DisplayPose display_;
+  std::vector<float> skin_;
+  float last_query_[feature::kDims] = {};
+  bool has_query_ = false;
 };
 
 }  // namespace mmrl
