@@ -57,7 +57,7 @@ test('without a policy the page uses the baseline and says so', async () => {
     assert.equal(await page.evaluate(() => window.__mmrl.controller), 'rl');
   } else {
     assert.equal(await page.evaluate(() => window.__mmrl.controller), 'baseline');
-    assert.match(await page.textContent('#notice'), /policy/i);
+    assert.match(await page.textContent('#notices'), /policy/i);
     await assert.rejects(page.evaluate(() => window.__mmrl.setController('rl')), /no RL policy/);
   }
   assert.deepEqual(problems, []);

@@ -27,7 +27,7 @@ const cases = [
   ['policy=test/corrupt.onnx', /corrupt\.onnx.*not a valid ONNX/s, true],
   ['policy=test/other-db.onnx', /other-db\.onnx was trained on database ffffffffffffffff; this page runs [0-9a-f]{16}/, true],
   ['policy=test/other-task.onnx', /other-task\.onnx was trained for the obstacles task, not plane/, true],
-  ['db=test/corrupt.mmrldb', /corrupt\.mmrldb/, false],
+  ['db=test/corrupt.mmrldb', /corrupt\.mmrldb/, true],  // the page synthesizes its default set instead
   ['wasm=nowhere/mmrl.mjs', /WebAssembly core/, false],
   ['wasm=test/broken/mmrl.mjs', /failed to start.*instantiate failed/s, false],
 ];
@@ -41,7 +41,7 @@ for (const [query, pattern, keepsRunning] of cases) {
     if (keepsRunning) {
       // A bad policy is not fatal: the page runs with the baseline controller.
       await page.waitForFunction(() => window.__mmrl.ready, null, { timeout: 30000 });
-      assert.equal(await page.evaluate(() => window.__mmrl.controller), 'baseline');
+      if (query.startsWith('policy')) assert.equal(await page.evaluate(() => window.__mmrl.controller), 'baseline');
     }
     if (query.startsWith('policy=missing')) await screenshot(page, 'error-missing-policy');
     await page.close();

@@ -86,8 +86,8 @@ test('crowd mode: 50 characters with their own targets stay finite and spread ou
   assert.equal(await page.evaluate(() => window.__mmrl.stats().agents), 50);
   await runFinite(page, 10);
   const roots = await page.evaluate(() => {
-    const j = window.__mmrl.allJoints(), n = window.__mmrl.stats().agents, per = j.length / n;
-    return Array.from({ length: n }, (_, i) => [j[i * per], j[i * per + 2]]);
+    const r = window.__mmrl.crowdRoots(), n = window.__mmrl.stats().agents;
+    return Array.from({ length: n }, (_, i) => [r[4 * i], r[4 * i + 1]]);
   });
   const xs = roots.map((r) => r[0]), zs = roots.map((r) => r[1]);
   assert.ok(Math.max(...xs) - Math.min(...xs) > 2 && Math.max(...zs) - Math.min(...zs) > 2, 'the crowd walks apart');

@@ -31,8 +31,8 @@ test('the simulation pauses while the tab is hidden', async () => {
 
 test('the page recovers from a lost WebGL context', async () => {
   await page.evaluate(() => { window.__lose = window.__mmrl.loseContext(); });
-  await page.waitForSelector('#notice:not([hidden])');
-  assert.match(await page.textContent('#notice'), /context/i);
+  await page.waitForSelector('#notices:not([hidden])');
+  assert.match(await page.textContent('#notices'), /context/i);
   await page.evaluate(() => window.__lose.restoreContext());
   await page.waitForFunction(() => window.__mmrl.contextRestored === 1, null, { timeout: 10000 });
   const t0 = await page.evaluate(() => window.__mmrl.simTime());

@@ -1,14 +1,18 @@
-// Page start-up and the frame loop. Query parameters: policy, obstaclesPolicy, db, wasm (URLs),
-// speed, seed, mode, controller, crowd (size).
+// Page start-up and the frame loop. Query parameters (also the page's shareable state, kept in the URL):
+// policy, obstaclesPolicy, db, wasm (URLs), dataset (default|cmu), speed, seed, mode, controller, crowd
+// (size), footLock (0|1), clicks (targets set, frame:x:z,...), search (0|1).
 import * as THREE from 'three';
 import GUI from 'lil-gui';
 import { createScene } from './scene.js';
-import { CharacterView } from './character_view.js';
+import { MannequinCrowd, buildMannequinGeometry, restPositions } from './mannequin.js';
 import { createTargetMarker, createTrajectoryOverlay, createObstacleView, createCrowdTargets } from './overlays.js';
-import { loadPolicy } from './policy.js';
+import { loadPolicy, configure as prepareRuntime } from './policy.js';
 import { World } from './world.js';
 import { createUi } from './ui.js';
-import { loadCore, loadDatabase } from './boot.js';
+import { loadCore, loadDatabase, synthesizeDefault } from './boot.js';
+import { createSteeringInput } from './steering_input.js';
+import { createInspector } from './inspector.js';
+import { Timeline } from './timeline.js';
 
 const params = new URLSearchParams(location.search);
 const base = document.baseURI;
@@ -19,7 +23,13 @@ const trajectory = createTrajectoryOverlay(view.scene);
 // The policy's own trajectory, shown when the run-time search played one of its samples instead.
 const declined = createTrajectoryOverlay(view.scene, { colors: [0xd04a4a, 0xd04a4a, 0xd04a4a], line: 0xa03030 });
 const obstacleView = createObstacleView(view.scene);
-let world = null, characters = null, crowdTargets = null, gui = null, contextLost = false;
+const small = () => Math.min(window.innerWidth, window.innerHeight) < 560;
+let M = null, manifest = null, world = null, gui = null, contextLost = false;
+let crowdColors = [];
+let person = null, crowdView = null, ghosts = null, crowdTargets = null, geometry = null;
+const data = { name: 'default', db: null, index: null, source: '' };
+const clicks = [];  // [frame, x, z]: the targets set in this episode (the URL replays them)
+const timeline = new Timeline(30);
 // The world owns mode, controller, level and search; the panel (lil-gui) and the test hook reach
 // them through these accessors, so there is one copy of each. The rest is the page's own.
 const settings = {
@@ -27,61 +37,100 @@ const settings = {
   get controller() { return world.controller; }, set controller(c) { setController(c); },
   get level() { return world.level; }, set level(l) { world.setLevel(l); },
   get search() { return world.search.on; }, set search(on) { world.setSearch(on); },
-  speed: Number(params.get('speed') || 1), overlays: true, paused: false,
+  get footLock() { return world.footLock; }, set footLock(on) { world.setFootLock(on); saveUrl(); },
+  get avoidance() { return world.avoidance; }, set avoidance(on) { world.setAvoidance(on); },
+  get dataset() { return data.name; }, set dataset(d) { switchDataset(d); },
+  speed: Number(params.get('speed') || 1), overlays: true, paused: false, inspector: false, scrub: 0,
+  stepFrame: () => stepOnce('frame'), stepRl: () => stepOnce('rl'),
 };
 const hook = { ready: false, errors: ui.errors, timings: {} };
 Object.defineProperty(hook, 'mode', { get: () => world?.mode });
 Object.defineProperty(hook, 'controller', { get: () => world?.controller });
+Object.defineProperty(hook, 'policies', { get: () => ({ plane: !!world?.policies.plane, obstacles: !!world?.policies.obstacles }) });
+Object.defineProperty(hook, 'database', { get: () => data.db && ({ name: data.name, source: data.source, frames: data.db.frames(), joints: data.db.joints(), id: data.db.id() }) });
 window.__mmrl = hook;
 
-let baseNotice = '';
 let simQueue = Promise.resolve();
 const simulate = (dt) => (simQueue = simQueue.then(() => world.advance(dt)));
 
 function renderOnce() { if (!contextLost) view.renderer.render(view.scene, view.camera); }
 renderOnce();  // the ground and sky show while the core loads, and behind any error panel
 
+// A policy for `task` on the data set loaded: a URL parameter, else policies/<task>-<db id>.onnx, else (the
+// default set) policies/<task>.onnx. Failures are error cards; the baseline takes over (a notice says so).
+const policyCache = new Map();
+async function policyFor(task) {
+  const key = `${task}@${data.db.id()}`;
+  if (policyCache.has(key)) return policyCache.get(key);
+  const files = manifest.policyFiles || {};
+  const generic = data.name === 'default' && !params.get('db');
+  const url = (data.name === 'default' && params.get(task === 'plane' ? 'policy' : 'obstaclesPolicy'))
+    || files[`${task}-${data.db.id()}`] || (generic ? (manifest.policies || {})[task] : null);
+  let policy = null;
+  if (url) {
+    const ch = new M.Character(data.db, data.index, task, 1), obsSize = ch.observationSize();
+    ch.delete();
+    try {
+      policy = await loadPolicy(url, obsSize, base, { task, databaseId: data.db.id() }, manifest.compressed?.ort);
+    } catch (e) { ui.error(`RL policy (${task})`, e); }
+  }
+  if (!policy) ui.notice(`policy-${task}`, `No RL policy for the ${task} task on this data set${url ? ' (it failed to load)' : ''} — the baseline controller drives ${task === 'plane' ? 'the character' : 'the obstacle and crowd modes'}.`, 'Baseline controller');
+  policyCache.set(key, policy);
+  return policy;
+}
+
+async function loadDataset(name) {
+  const entry = (manifest.datasets || {})[name];
+  const url = name === 'default' ? params.get('db') || manifest.database : entry?.database;
+  if (name !== 'default' && !url) throw new Error(`no ${name} data set in this build`);
+  let loaded;
+  try {
+    loaded = await loadDatabase(M, url, base);
+  } catch (e) {
+    if (name !== 'default') throw e;
+    // The default set can always be made in the page: a walking character instead of an empty scene.
+    ui.error('motion database', e);
+    loaded = synthesizeDefault(M);
+    ui.notice('database', `The motion database could not be loaded; the page synthesized its default set (${loaded.source}).`, 'Synthesized database');
+  }
+  const index = new M.SearchIndex(loaded.db);
+  return { name, db: loaded.db, index, source: loaded.source };
+}
+
 async function start() {
   const t0 = performance.now();
   ui.loading('Loading the motion-matching core…');
-  let manifest = { policies: {}, database: null };
+  manifest = { policies: {}, policyFiles: {}, database: null, datasets: {}, compressed: {} };
   try {
     const res = await fetch(new URL('manifest.json', base));
-    if (res.ok) manifest = await res.json();
+    if (res.ok) manifest = { ...manifest, ...(await res.json()) };
   } catch { /* served without a manifest (dev server): defaults below */ }
 
-  const M = await loadCore(params, base);
+  // onnxruntime's wasm downloads while the core starts and the database loads (start-up budget).
+  prepareRuntime(base, manifest.compressed?.ort).catch(() => { /* reported by the policy load */ });
+  M = await loadCore(params, base, manifest.compressed?.core);
   hook.timings.coreMs = performance.now() - t0;
   ui.loading('Building the motion database…');
   await new Promise((r) => setTimeout(r, 0));  // let the message paint
   const t1 = performance.now();
-  const { db, source } = await loadDatabase(M, params.get('db') || manifest.database, base);
-  const index = new M.SearchIndex(db);
+  let wanted = params.get('dataset') || 'default';
+  if (wanted !== 'default' && !(manifest.datasets || {})[wanted]) { ui.notice('dataset', `No '${wanted}' data set in this build: the default set is shown.`); wanted = 'default'; }
+  Object.assign(data, await loadDataset(wanted));
   hook.timings.databaseMs = performance.now() - t1;
-  hook.database = { source, frames: db.frames(), joints: db.joints() };
 
   ui.loading('Loading the RL policy…');
-  const policies = { plane: null, obstacles: null };
-  const notices = [];
-  for (const [task, param] of [['plane', 'policy'], ['obstacles', 'obstaclesPolicy']]) {
-    const url = params.get(param) || (manifest.policies || {})[task];
-    if (!url) { if (task === 'plane') notices.push('No trained RL policy in this build (policies/plane.onnx) — using the baseline controller.'); continue; }
-    const ch = new M.Character(db, index, task, 1), obsSize = ch.observationSize();
-    ch.delete();
-    try { policies[task] = await loadPolicy(url, obsSize, base, { task, databaseId: db.id() }); } catch (e) { ui.error(`RL policy (${task})`, e); }
-  }
-  hook.policies = { plane: !!policies.plane, obstacles: !!policies.obstacles };
-
-  world = new World(M, db, index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50) });
+  const policies = { plane: await policyFor('plane'), obstacles: null };
+  const mode = params.get('mode') || 'plane';
+  if (mode !== 'plane') policies.obstacles = await policyFor('obstacles');  // per-mode assets: fetched when needed
+  world = new World(M, data.db, data.index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50) });
   world.setSearch(params.get('search') !== '0');
-  const ch0 = world.agents[0].ch;
-  characters = new CharacterView(view.scene, db.jointNames(), db.jointParents(), Float32Array.from(ch0.positions()), world.crowdSize);
-  crowdTargets = createCrowdTargets(view.scene, world.crowdSize);
-  const colors = Array.from({ length: world.crowdSize }, (_, i) => new THREE.Color().setHSL((i * 0.618) % 1, 0.55, 0.55));
-  characters.crowdColors = colors;
-  applyMode(params.get('mode') || 'plane', true, params.get('controller') || 'rl');
-  baseNotice = notices.join(' ');
-  ui.notice(baseNotice);
+  if (params.get('footLock') === '0') world.setFootLock(false);
+  buildViews();
+  await applyMode(mode, true, params.get('controller') || 'rl');
+  for (const c of (params.get('clicks') || '').split(',').filter(Boolean)) {
+    const [f, x, z] = c.split(':').map(Number);
+    if ([f, x, z].every(Number.isFinite)) { world.schedule(f, x, z); clicks.push([f, x, z]); }
+  }
   buildGui();
   installInput();
   hook.timings.interactiveMs = performance.now() - t0;
@@ -90,75 +139,171 @@ async function start() {
   requestAnimationFrame(tick);
 }
 
-// The panel shows settings changed from code (test hooks, fallbacks) too.
-// The obstacle task's settings are shown only in its mode.
-const obstacleControls = [];
-function refreshPanel() {
-  gui?.controllersRecursive().forEach((c) => c.updateDisplay());
-  obstacleControls.forEach((c) => c.show(world?.mode === 'obstacles'));
+// The mannequins of the data set loaded: one person, the crowd, the inspector's ghosts.
+function buildViews() {
+  for (const v of [person, crowdView, ghosts]) if (v) view.scene.remove(v.mesh);
+  geometry?.dispose();
+  const db = data.db, J = db.joints();
+  geometry = buildMannequinGeometry(db.jointNames(), db.jointParents(), restPositions(db.jointParents(), db.jointOffsets()));
+  person = new MannequinCrowd(view.scene, geometry, J, 1);
+  person.setColors([new THREE.Color(0x4f7cc4)]);
+  person.setCount(1);
+  crowdView = new MannequinCrowd(view.scene, geometry, J, world.crowdSize);
+  crowdColors = Array.from({ length: world.crowdSize }, (_, i) => new THREE.Color().setHSL((i * 0.618) % 1, 0.5, 0.55));
+  crowdView.setColors(crowdColors);
+  ghosts = new MannequinCrowd(view.scene, geometry, J, 4, { opacity: 0.28, shadows: false });
+  ghosts.setColors([new THREE.Color(0x8fd0ff), new THREE.Color(0xb0e0a0), new THREE.Color(0xffd08f), new THREE.Color(0xe0a0e0)]);
+  if (!crowdTargets || crowdTargets.mesh.instanceMatrix.count < world.crowdSize) {
+    if (crowdTargets) view.scene.remove(crowdTargets.mesh);
+    crowdTargets = createCrowdTargets(view.scene, world.crowdSize);
+  }
 }
 
-// `controller`: the one to keep (the one in use by default) when this task has a policy for it;
+// The panel shows settings changed from code (test hooks, fallbacks) too.
+// Settings that apply to one mode are shown only in it.
+const modeControls = { obstacles: [], crowd: [], single: [] };
+function refreshPanel() {
+  gui?.controllersRecursive().forEach((c) => c.updateDisplay());
+  modeControls.obstacles.forEach((c) => c.show(world?.mode === 'obstacles'));
+  modeControls.crowd.forEach((c) => c.show(world?.mode === 'crowd'));
+  modeControls.single.forEach((c) => c.show(world?.mode !== 'crowd'));
+  steering.show(world?.controller === 'steer');
+  inspector.show(settings.inspector && world?.mode !== 'crowd');
+}
+
+// `controller`: the one to keep (the one in use by default) when this mode has a policy for it;
 // otherwise the baseline takes over.
-function applyMode(mode, initial = false, controller = world.controller) {
+async function applyMode(mode, initial = false, controller = world.controller) {
   const before = world.mode;
+  if (mode !== 'plane' && !world.policies.obstacles) world.setPolicy('obstacles', await policyFor('obstacles'));
   try { world.setMode(mode); } catch (e) { if (!initial) ui.error('mode', e); world.setMode('plane'); }
-  characters.setCount(world.agents.length);
-  characters.setColors(world.mode === 'crowd' ? characters.crowdColors : [new THREE.Color(0x4f7cc4)]);
-  crowdTargets.setCount(world.mode === 'crowd' ? world.agents.length : 0);
-  marker.group.visible = world.mode !== 'crowd';
+  if (crowdView.capacity < world.crowdSize) buildViews();  // a bigger crowd (the benchmark)
+  const crowd = world.mode === 'crowd';
+  person.visible = !crowd; crowdView.visible = crowd; ghosts.setCount(0);
+  crowdView.setCount(crowd ? world.count() : 0);
+  crowdTargets.setCount(crowd ? world.count() : 0);
+  marker.group.visible = !crowd;
   obstacleView.clear();
-  // Only entering or leaving the obstacle mode moves the camera; the user's orbit is kept otherwise.
-  if (world.mode === 'obstacles') view.frame(9, 0.85); else if (before === 'obstacles') view.frame(5.9, 0.3);
-  try { world.setController(controller); } catch { world.setController('baseline'); }
+  timeline.clear();
+  clicks.length = 0;
+  // The obstacle and crowd modes look from higher up, so the discs and people do not hide each other.
+  if (world.mode !== 'plane') view.frame(crowd ? 16 : 9, crowd ? 1.0 : 0.85); else if (before !== 'plane') view.frame(5.9, 0.3);
+  try { world.setController(controller); } catch (e) { if (!initial && controller !== world.controller) ui.notice('controller', e.message); if (!world.policy() && world.controller === 'rl') world.setController('baseline'); }
+  if (world.controller === 'rl' && !world.policy()) world.setController('baseline');
   refreshPanel();
+  saveUrl();
 }
 
 function setController(c) {
-  try { world.setController(c); } catch (e) { ui.notice(e.message); }
+  try { world.setController(c); ui.notice('controller', ''); } catch (e) { ui.notice('controller', e.message); }
   refreshPanel();
+  saveUrl();
+}
+
+// The other data set: its database (downloaded now, gunzipped), its index, its policies, its mannequin.
+async function switchDataset(name) {
+  if (name === data.name) return;
+  const t0 = performance.now();
+  ui.loading(`Loading the ${manifest.datasets?.[name]?.label || name} data set…`);
+  try {
+    const next = await loadDataset(name);
+    const mode = world.mode, controller = world.controller, footLock = world.footLock;
+    world.dispose();
+    Object.assign(data, next);
+    const policies = { plane: await policyFor('plane'), obstacles: mode === 'plane' ? null : await policyFor('obstacles') };
+    world = new World(M, data.db, data.index, policies, { seed: world.seed, crowdSize: world.crowdSize });
+    world.setFootLock(footLock);
+    buildViews();
+    await applyMode(mode, true, controller);
+    hook.timings.datasetSwitchMs = performance.now() - t0;
+  } catch (e) {
+    ui.error(`data set ${name}`, e);
+  }
+  ui.loading('');
+  refreshPanel();
+  saveUrl();
 }
 
 function buildGui() {
   gui = new GUI({ title: 'mmrl' });
   const modes = { 'plane (one target)': 'plane', 'crowd': 'crowd', 'moving obstacles': 'obstacles' };
   gui.add(settings, 'mode', modes).name('mode');
-  gui.add(settings, 'controller', { 'RL policy': 'rl', 'baseline (spring)': 'baseline' }).name('controller');
+  gui.add(settings, 'controller', { 'RL policy': 'rl', 'baseline (spring)': 'baseline', 'you (keys / pad / touch)': 'steer' }).name('controller');
+  const sets = Object.fromEntries(Object.entries(manifest.datasets || {}).map(([k, v]) => [v.label || k, k]));
+  if (Object.keys(sets).length > 1) gui.add(settings, 'dataset', sets).name('data set');
+  gui.add(settings, 'footLock').name('foot lock');
   gui.add(settings, 'speed', 0, 8, 0.05).name('playback speed');
   gui.add(settings, 'overlays').name('trajectory + frame');
-  gui.add(settings, 'paused');
-  obstacleControls.push(
+  gui.add(settings, 'paused').onChange(() => { timeline.live(); settings.scrub = 0; refreshPanel(); });
+  modeControls.single.push(
+    gui.add(settings, 'stepFrame').name('step one frame'),
+    gui.add(settings, 'stepRl').name('step one RL step'),
+    gui.add(settings, 'scrub', -30, 0, 1 / 60).name('timeline (s, paused)').onChange((s) => scrub(s)),
+    gui.add(settings, 'inspector').name('inspector + ghosts').onChange(() => refreshPanel()));
+  modeControls.crowd.push(gui.add(settings, 'avoidance').name('avoid each other'));
+  modeControls.obstacles.push(
     gui.add(settings, 'level', 0, 10, 1).name('obstacle level'),
     gui.add(settings, 'search').name('look-ahead search'));
+  if (small()) gui.close();  // a phone: the panel is a title bar until tapped
   refreshPanel();
 }
+
+const steering = createSteeringInput(document.body, {
+  camera: view.camera,
+  // The first key or stick push takes the character over (the RL policy or baseline hands over).
+  onTakeOver: () => { if (world.mode !== 'crowd' && world.controller !== 'steer') setController('steer'); },
+});
+const inspector = createInspector(document.getElementById('inspector'));
 
 function installInput() {
   const el = view.renderer.domElement;
   let down = null;
   el.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY, t: performance.now() }; });
   el.addEventListener('pointerup', (e) => {
-    // A click, not an orbit drag: little movement, short press.
-    if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 6 || performance.now() - down.t > 600) return;
+    // A click or a tap, not an orbit drag: little movement, short press.
+    if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > (e.pointerType === 'touch' ? 12 : 6) || performance.now() - down.t > 600) return;
     down = null;
     const p = view.pickGround(e.clientX, e.clientY);
-    if (!p) { ui.hint('Click on the ground to set a target', e.clientX, e.clientY); return; }
+    if (!p) { ui.hint('Tap or click the ground to set a target', e.clientX, e.clientY); return; }
     setTarget(p.x, p.z);
   });
   window.addEventListener('resize', () => { view.resize(); renderOnce(); });
   document.addEventListener('visibilitychange', () => { last = performance.now(); });
-  el.addEventListener('webglcontextlost', (e) => { e.preventDefault(); contextLost = true; ui.notice('The graphics context was lost — restoring…'); });
-  el.addEventListener('webglcontextrestored', () => { contextLost = false; ui.notice(baseNotice); hook.contextRestored = (hook.contextRestored || 0) + 1; });
+  el.addEventListener('webglcontextlost', (e) => { e.preventDefault(); contextLost = true; ui.notice('context', 'The graphics context was lost — restoring…', 'Graphics'); });
+  el.addEventListener('webglcontextrestored', () => { contextLost = false; ui.notice('context', ''); hook.contextRestored = (hook.contextRestored || 0) + 1; });
 }
 
 function setTarget(x, z) {
-  if (world.mode === 'crowd') {
-    // The whole crowd heads for the click, each to its own spot around it.
-    world.agents.forEach((a, i) => { const ang = i * 2.4, r = 0.8 * Math.sqrt(i); a.target = [x + Math.cos(ang) * r, z + Math.sin(ang) * r]; a.ch.setGoal(...a.target); });
-  } else {
-    world.setTarget(x, z);
-  }
+  world.setTarget(x, z);
   marker.set(x, z);
+  if (world.mode !== 'obstacles') { clicks.push([world.frameCount, +x.toFixed(3), +z.toFixed(3)]); saveUrl(); }
+}
+
+// The page's state in its URL: a shared link replays the same episode (seed, mode, controller, data
+// set, foot lock, and each target with the simulated frame it was set on).
+function saveUrl() {
+  if (!world) return;
+  const q = new URLSearchParams(location.search);
+  const set = (k, v, dflt) => (v === dflt || v === undefined ? q.delete(k) : q.set(k, String(v)));
+  set('seed', world.seed, 1); set('mode', world.mode, 'plane'); set('controller', world.controller, 'rl');
+  set('dataset', data.name, 'default'); set('footLock', world.footLock ? 1 : 0, 1);
+  set('clicks', clicks.map((c) => c.join(':')).join(','), '');
+  history.replaceState(null, '', `${location.pathname}?${q.toString()}`.replace(/\?$/, ''));
+}
+
+async function stepOnce(kind) {
+  settings.paused = true;
+  timeline.live(); settings.scrub = 0;
+  await (simQueue = simQueue.then(() => (kind === 'rl' ? world.stepRl() : world.stepFrame())));
+  draw(0);
+  refreshPanel();
+}
+
+// Paused: show the pose recorded `seconds` ago (<= 0), the simulation stays where it is.
+function scrub(seconds) {
+  if (!settings.paused) { settings.paused = true; refreshPanel(); }
+  timeline.seek(seconds);
+  draw(0);
 }
 
 let last = performance.now(), fps = 0, flashUntil = 0, fpsFrames = 0, fpsStart = performance.now();
@@ -169,10 +314,14 @@ async function tick(now) {
   fpsFrames++;
   if (now - fpsStart >= 1000) { fps = (fpsFrames * 1000) / (now - fpsStart); fpsFrames = 0; fpsStart = now; }
   try {
-    if (!document.hidden && !settings.paused) {
-      const t0 = performance.now();
-      await simulate(dt * settings.speed);
-      hook.timings.simMs = performance.now() - t0;
+    if (!document.hidden) {
+      const drive = steering.poll();  // keys, gamepad stick, touch stick: desired velocity and facing
+      if (world.controller === 'steer') world.setSteer(drive.vx, drive.vz, drive.fx, drive.fz);
+      if (!settings.paused) {
+        const t0 = performance.now();
+        await simulate(dt * settings.speed);
+        hook.timings.simMs = performance.now() - t0;
+      }
       const t1 = performance.now();
       draw(dt);
       hook.timings.drawMs = performance.now() - t1;
@@ -184,38 +333,85 @@ async function tick(now) {
   requestAnimationFrame(tick);
 }
 
+const crowdRows = () => {
+  const s = world.crowd.stats();
+  hook.crowdStats = s;
+  return [
+    ['members', String(world.count())],
+    ['collisions', `${s.collisionsPerMinute.toFixed(1)} /min`],
+    ['to target', s.arrivals ? `${s.timeToTarget.toFixed(1)} s mean` : '—'],
+    ['arrivals', String(s.arrivals)],
+    ['sim / member', `${(1000 * (hook.timings.simMs || 0) / world.count()).toFixed(1)} µs`],
+    ['avoidance', world.avoidance && world.policy() ? 'obstacle policy' : world.policy() ? 'off' : 'baseline (none)'],
+  ];
+};
+
 function draw(dt) {
-  const a0 = world.agents[0];
-  world.agents.forEach((a, i) => {
-    const pos = Float32Array.from(a.ch.positions());
-    const rot = a.ch.rotations();
-    characters.update(i, pos, [rot[0], rot[1], rot[2], rot[3]]);
-    if (world.mode === 'crowd') crowdTargets.set(i, a.target[0], a.target[1], characters.crowdColors[i]);
-  });
-  const root = world.rootPosition(0);
-  if (world.mode === 'crowd') view.follow(0, 0, dt); else view.follow(root[0], root[2], dt);
-  if (world.mode !== 'crowd') { marker.group.position.set(a0.target[0], 0, a0.target[1]); marker.tick(dt); }
-  trajectory.group.visible = settings.overlays && world.mode !== 'crowd';
-  if (trajectory.group.visible) trajectory.set(a0.traj, root);
-  declined.group.visible = trajectory.group.visible && !!a0.proposal;
-  if (declined.group.visible) declined.set(a0.proposal, root);
-  if (world.mode === 'obstacles') obstacleView.set(world.obstacles());
+  const crowd = world.mode === 'crowd';
+  const [x0, z0, x1, z1] = world.bounds();
+  view.track(x0, z0, x1, z1, dt, crowd ? { minDistance: 8 } : {});
+  if (crowd) {
+    crowdView.setSkins(world.skin());
+    const g = world.crowd.goals(), n = Math.min(world.count(), crowdView.capacity);
+    for (let i = 0; i < n; i++) crowdTargets.set(i, g[2 * i], g[2 * i + 1], crowdColors[i]);
+    trajectory.group.visible = declined.group.visible = false;
+  } else {
+    const a0 = world.agents[0];
+    if (!settings.paused || timeline.isLive()) timeline.record(world.frameCount, a0.ch.skin(), a0.ch.rootPosition());
+    person.setSkins(timeline.isLive() ? a0.ch.skin() : timeline.skin());
+    const root = world.rootPosition(0);
+    marker.group.position.set(a0.target[0], 0, a0.target[1]); marker.tick(dt);
+    trajectory.group.visible = settings.overlays && timeline.isLive();
+    if (trajectory.group.visible) trajectory.set(a0.traj, root);
+    declined.group.visible = trajectory.group.visible && !!a0.proposal;
+    if (declined.group.visible) declined.set(a0.proposal, root);
+    if (world.mode === 'obstacles') obstacleView.set(world.obstacles());
+    drawInspector(a0);
+  }
   for (const ev of world.events.splice(0)) {
     if (ev === 'collision') { flashUntil = world.simTime + 0.4; document.body.classList.add('flash'); }
   }
   if (flashUntil && world.simTime > flashUntil) { flashUntil = 0; document.body.classList.remove('flash'); }
   obstacleView.flash(flashUntil > 0);
-  ui.frame(`matched frame ${a0.frame}${a0.rejected ? ' (kept)' : ''} / ${world.db.frames()}`, settings.overlays);
-  ui.hud([
-    ['fps', fps.toFixed(0)],
-    ['search', `${world.searchMicros.toFixed(0)} µs`],
-    ['policy', world.policy() ? `${world.policyMs.toFixed(2)} ms` : 'baseline'],
-    ...(world.searching() ? [['look-ahead', `${world.searchStats.ms.toFixed(1)} ms, sample ${(100 * world.searchStats.sampled / Math.max(1, world.searchStats.steps)).toFixed(0)}%`]] : []),
-    ['speed', `${a0.ch.speed().toFixed(2)} m/s`],
-    ['to target', `${a0.ch.goalDistance().toFixed(2)} m`],
-    ['sim time', `${world.simTime.toFixed(1)} s`],
-  ]);
+  if (crowd) {
+    ui.frame('', false);
+    ui.hud([['fps', fps.toFixed(0)], ...crowdRows(), ['sim time', `${world.simTime.toFixed(1)} s`]]);
+  } else {
+    const a0 = world.agents[0], skate = a0.ch.footSkate();
+    ui.frame(timeline.isLive() ? `matched frame ${a0.frame}${a0.rejected ? ' (kept)' : ''} / ${world.db.frames()}` : `replay ${timeline.offsetSeconds().toFixed(2)} s`, settings.overlays);
+    ui.hud([
+      ['fps', fps.toFixed(0)],
+      ['search', `${world.searchMicros.toFixed(0)} µs`],
+      ['controller', world.controller === 'steer' ? 'you' : world.policy() ? `policy ${world.policyMs.toFixed(2)} ms` : 'baseline'],
+      ...(world.searching() ? [['look-ahead', `${world.searchStats.ms.toFixed(1)} ms, sample ${(100 * world.searchStats.sampled / Math.max(1, world.searchStats.steps)).toFixed(0)}%`]] : []),
+      ['speed', `${a0.ch.speed().toFixed(2)} m/s`],
+      ['to target', `${a0.ch.goalDistance().toFixed(2)} m`],
+      ['foot skate', `${skate.played.toFixed(2)} → ${skate.shown.toFixed(2)} cm/f`],
+      ['sim time', `${world.simTime.toFixed(1)} s`],
+    ]);
+  }
+  const r0 = performance.now();
   renderOnce();
+  hook.timings.renderMs = performance.now() - r0;
+}
+
+// The inspector: the last search's query against the matched frame, cost per block, and the next best
+// candidates as ghost poses where the character stands.
+let inspected = -1;
+function drawInspector(a0) {
+  const on = settings.inspector && world.mode !== 'crowd';
+  if (!on) { ghosts.setCount(0); return; }
+  let info = null;
+  try { info = a0.ch.inspect(4, 20); } catch { ghosts.setCount(0); return; }  // nothing searched yet
+  const stamp = a0.ch.lastStep().steps * 1e6 + a0.frame;
+  ghosts.setCount(info.candidates.length - 1);
+  // Candidates 2..k as ghosts (the first is what plays).
+  ghosts.setSkins(info.ghosts.subarray(world.db.joints() * 12));
+  if (stamp !== inspected) {
+    inspected = stamp;
+    inspector.set(info, Array.from(world.db.feature(a0.frame)), a0.frame, Array.from(a0.ch.frameBlocks(a0.frame)));
+  }
+  hook.inspection = { frame: a0.frame, candidates: info.candidates.map((c) => ({ frame: c.frame, cost: c.cost, blocks: Array.from(c.blocks) })) };
 }
 
 // Test hook (tests/browser): everything a test reads or drives, in world metres and simulated seconds.
@@ -223,22 +419,55 @@ Object.assign(hook, {
   setTarget: (x, z) => setTarget(x, z),
   rootPosition: () => world.rootPosition(0),
   simTime: () => world.simTime,
+  frameCount: () => world.frameCount,
   joints: () => Array.from(world.agents[0].ch.positions()),
-  allJoints: () => world.agents.flatMap((a) => Array.from(a.ch.positions())),
+  // Every character's joints (single modes) or every member's skinning matrices (crowd): all finite.
+  allJoints: () => (world.crowd ? Array.from(world.crowd.skin()) : Array.from(world.agents[0].ch.positions())),
+  vertices: () => geometry.attributes.position.count,
+  crowdRoots: () => Array.from(world.crowd.roots()),
   goalDistance: () => world.agents[0].ch.goalDistance(),
   goal: () => Array.from(world.agents[0].ch.goal()),
   markerPosition: () => [marker.group.position.x, marker.group.position.z],
-  setController: (c) => { world.setController(c); refreshPanel(); },
+  setController: (c) => { world.setController(c); refreshPanel(); saveUrl(); },
   setMode: (m) => applyMode(m),
+  setDataset: (d) => switchDataset(d),
   setSpeed: (s) => { settings.speed = s; refreshPanel(); },
   setPaused: (p) => { settings.paused = p; refreshPanel(); },
   setLevel: (l) => { world.setLevel(l); refreshPanel(); },
+  setFootLock: (on) => { settings.footLock = on; refreshPanel(); },
+  setAvoidance: (on) => { world.setAvoidance(on); refreshPanel(); },
+  setInspector: (on) => { settings.inspector = on; refreshPanel(); },
+  footSkate: () => world.agents[0].ch.footSkate(),
+  clearFootSkate: () => world.agents[0].ch.clearFootSkate(),
+  stepFrame: () => stepOnce('frame'),
+  stepRl: () => stepOnce('rl'),
+  scrub: (s) => scrub(s),
+  // The benchmark: n simulated frames, each drawn; mean ms of the simulation, the scene update (JS) and
+  // the render call (three.js submitting to WebGL; SwiftShader's own work is on its threads).
+  benchFrames: async (n) => {
+    settings.paused = true;
+    const s = { sim: 0, update: 0, render: 0 };
+    for (let i = 0; i < n; i++) {
+      const t0 = performance.now();
+      await (simQueue = simQueue.then(() => world.stepFrame()));
+      const t1 = performance.now();
+      draw(1 / 60);
+      const t2 = performance.now();
+      s.sim += t1 - t0; s.render += hook.timings.renderMs; s.update += t2 - t1 - hook.timings.renderMs;
+    }
+    return { simMs: s.sim / n, updateMs: s.update / n, renderMs: s.render / n };
+  },
+  // The crowd at another size (the benchmark): views grow to fit.
+  setCrowdSize: async (n) => { world.crowdSize = n; await applyMode('crowd'); },
   simulate: async (seconds, chunk = 1 / 30) => { for (let t = 0; t < seconds - 1e-9; t += chunk) await simulate(Math.min(chunk, seconds - t)); },
   groundToScreen: (x, z) => view.toScreen(x, 0, z),
+  camera: () => ({ azimuth: view.azimuth(), distance: view.distance(), target: view.controls.target.toArray(), position: view.camera.position.toArray() }),
   lastStep: () => world.agents[0].ch.lastStep(),
   observationSize: () => world.agents[0].ch.observationSize(),
-  stats: () => ({ fps, searchMicros: world.searchMicros, policyMs: world.policyMs, policyRuns: world.policyRuns, ...hook.timings, agents: world.agents.length }),
+  stats: () => ({ fps, searchMicros: world.searchMicros, policyMs: world.policyMs, policyRuns: world.policyRuns, ...hook.timings, agents: world.count() }),
   counts: () => ({ ...world.counts }),
+  notices: () => ui.notices(),
+  steer: (vx, vz) => steering.set(vx, vz),
   setSearch: (on) => { world.setSearch(on); refreshPanel(); },
   searchStats: () => ({ on: world.searching(), ...world.searchStats, declined: !!world.agents[0].proposal }),
   loseContext: () => { const ext = view.renderer.getContext().getExtension('WEBGL_lose_context'); ext.loseContext(); return ext; },

@@ -4,16 +4,26 @@ import * as ort from 'onnxruntime-web/wasm';
 import ortMjs from 'onnxruntime-web/ort-wasm-simd-threaded.mjs?url';
 import ortWasm from 'onnxruntime-web/ort-wasm-simd-threaded.wasm?url';
 import { onnxMetadata } from './onnx_metadata.js';
+import { fetchBytes } from './fetch_bytes.js';
 
-let configured = false;
-function configure(base) {
-  if (configured) return;
+let configured = null;
+// compressedWasm: the build's gzipped copy of onnxruntime's wasm (manifest.json), else the plain file.
+export function configure(base, compressedWasm) {
+  if (configured) return configured;
   // Local copies emitted by the build, never a CDN.
   ort.env.wasm.wasmPaths = { mjs: new URL(ortMjs, base).href, wasm: new URL(ortWasm, base).href };
   ort.env.wasm.numThreads = 1;
   ort.env.wasm.proxy = false;
   ort.env.logLevel = 'error';
-  configured = true;
+  configured = (async () => {
+    if (!compressedWasm) return;
+    try {
+      ort.env.wasm.wasmBinary = await fetchBytes(new URL(compressedWasm, base));
+    } catch (e) {
+      throw new Error(`onnxruntime's ${compressedWasm} could not be downloaded (${e.message})`);
+    }
+  })();
+  return configured;
 }
 
 export class Policy {
@@ -42,13 +52,11 @@ export class Policy {
 
 // Loads and checks a policy. Throws an Error with a readable message on a missing or corrupt file, or
 // on a policy trained for another task or database (`expect`: { task, databaseId }).
-export async function loadPolicy(url, obsSize, base = document.baseURI, expect = {}) {
-  configure(base);
+export async function loadPolicy(url, obsSize, base = document.baseURI, expect = {}, compressedWasm = null) {
+  const runtime = configure(base, compressedWasm);
   let bytes;
   try {
-    const res = await fetch(new URL(url, base));
-    if (!res.ok) throw new Error(`HTTP ${res.status}`);
-    bytes = new Uint8Array(await res.arrayBuffer());
+    bytes = await fetchBytes(new URL(url, base));
   } catch (e) {
     throw new Error(`policy ${url} could not be downloaded (${e.message})`);
   }
@@ -58,6 +66,7 @@ export async function loadPolicy(url, obsSize, base = document.baseURI, expect =
     throw new Error(`policy ${url} was trained for the ${meta.env} task, not ${expect.task}`);
   if (expect.databaseId && meta.database_id && meta.database_id !== expect.databaseId)
     throw new Error(`policy ${url} was trained on database ${meta.database_id}; this page runs ${expect.databaseId}`);
+  await runtime;
   let session;
   try {
     session = await ort.InferenceSession.create(bytes, { executionProviders: ['wasm'], graphOptimizationLevel: 'all' });

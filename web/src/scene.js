@@ -1,5 +1,6 @@
-// One scene set-up in the manner of the three.js examples: renderer, sky, lights with soft shadows,
-// ground with a grid, and a follow camera with OrbitControls.
+// One scene set-up in the manner of the three.js examples: renderer, sky, lights with shadows,
+// ground with a grid, and a camera that frames what matters (the character and its target, or the
+// crowd as a whole) and follows it smoothly, with OrbitControls (damped, updated every frame).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -10,7 +11,8 @@ export const GROUND_SIZE = 200;  // metres; clicks outside it hit "the sky"
 function gridTexture(renderer) {
   const size = 256, c = document.createElement('canvas');
   c.width = c.height = size;
-  const g = c.getContext('2d');
+  // A CPU-backed canvas: uploading a GPU one reads its pixels back (Chromium warns "GPU stall due to ReadPixels").
+  const g = c.getContext('2d', { willReadFrequently: true });
   g.fillStyle = '#d9d3c5'; g.fillRect(0, 0, size, size);
   g.fillStyle = '#d2cbbc'; g.fillRect(0, 0, size / 2, size / 2); g.fillRect(size / 2, size / 2, size / 2, size / 2);
   g.strokeStyle = '#a89f8e'; g.lineWidth = 3; g.strokeRect(0, 0, size, size);
@@ -27,14 +29,14 @@ export function createScene(container) {
   renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
   renderer.setSize(container.clientWidth, container.clientHeight);
   renderer.shadowMap.enabled = true;
-  renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+  renderer.shadowMap.type = THREE.PCFShadowMap;  // PCFSoftShadowMap is gone from three.js (it warns)
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   renderer.toneMapping = THREE.ACESFilmicToneMapping;
   container.appendChild(renderer.domElement);
 
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(SKY);
-  scene.fog = new THREE.Fog(SKY, 25, 70);
+  scene.fog = new THREE.Fog(SKY, 40, 120);  // far enough for a crowd framed whole
 
   const camera = new THREE.PerspectiveCamera(45, container.clientWidth / container.clientHeight, 0.05, 200);
   camera.position.set(-3.2, 2.6, -4.6);
@@ -66,18 +68,53 @@ export function createScene(container) {
   controls.maxPolarAngle = Math.PI * 0.49;  // stay above the ground
   controls.update();
 
-  // Follow: move the orbit target and the camera by the same offset, so the user's orbit is kept.
+  // The user's own orbit and zoom win: while they drag or scroll, and for a few seconds after, the
+  // camera only follows (moves with the framed point) and does not re-frame the distance.
+  let userUntil = 0;
+  const touched = () => { userUntil = performance.now() + 4000; };
+  controls.addEventListener('start', touched);
+  controls.addEventListener('end', touched);
+  renderer.domElement.addEventListener('wheel', touched, { passive: true });
+
+  // Frame the ground box [x0, x1] x [z0, z1] (the character and its target, or the crowd): the orbit
+  // target eases to its centre, the camera moves with it (the user's bearing is kept) and eases to a
+  // distance that shows the box whole. Called once per drawn frame, then controls.update() applies the
+  // damping (without it a drag turns the view a fraction of what it should, and never glides).
   const followed = new THREE.Vector3();
-  function follow(x, z, dt) {
-    followed.set(x, 0.9, z);
-    const k = 1 - Math.exp(-dt * 4);
+  const toCamera = new THREE.Vector3();
+  function track(x0, z0, x1, z1, dt, { minDistance = 4.5, height = 0.9 } = {}) {
+    followed.set((x0 + x1) / 2, height, (z0 + z1) / 2);
+    const k = 1 - Math.exp(-dt * 3);
     const delta = followed.sub(controls.target).multiplyScalar(k);
     controls.target.add(delta);
     camera.position.add(delta);
-    // Keep the shadow frustum on the character.
-    sun.position.set(x + 4, 9, z - 3);
-    sun.target.position.set(x, 0, z);
+    if (performance.now() > userUntil) {
+      // Distance at which a circle of the box's half diagonal fits the narrower field of view.
+      const radius = 0.5 * Math.hypot(x1 - x0, z1 - z0) + 1.0;
+      const halfFov = THREE.MathUtils.degToRad(camera.fov / 2);
+      const narrow = Math.min(halfFov, Math.atan(Math.tan(halfFov) * camera.aspect));
+      const want = THREE.MathUtils.clamp(radius / Math.sin(narrow), minDistance, controls.maxDistance);
+      toCamera.subVectors(camera.position, controls.target);
+      const d = toCamera.length();
+      if (d > 1e-6) camera.position.copy(controls.target).addScaledVector(toCamera, (d + (want - d) * (1 - Math.exp(-dt * 1.5))) / d);
+    }
+    update(dt);
+    // Keep the shadow frustum on what is framed.
+    const c = controls.target, half = Math.max(6, 0.6 * Math.max(x1 - x0, z1 - z0) + 3);
+    const sc = sun.shadow.camera;
+    if (sc.right !== half) { sc.left = -half; sc.right = half; sc.top = half; sc.bottom = -half; sc.updateProjectionMatrix(); }
+    sun.position.set(c.x + 4, 9, c.z - 3);
+    sun.target.position.set(c.x, 0, c.z);
   }
+  // Drawn frames while nothing is simulated (paused) still glide and follow the user's drag.
+  // Damping by time, not by frame: the glide lasts as long at 5 fps (software GL) as at 60, and a drag
+  // ends up turning the view as far as OrbitControls' 2 pi per screen height says.
+  function update(dt) {
+    controls.dampingFactor = THREE.MathUtils.clamp(1 - Math.exp(-3 * dt), 0.01, 1);
+    controls.update(dt);
+  }
+  const azimuth = () => controls.getAzimuthalAngle();
+  const distance = () => camera.position.distanceTo(controls.target);
 
   // Put the camera at `distance` and `elevation` (radians above the ground) from the orbit target,
   // keeping its bearing: the obstacle mode looks from higher up so the discs do not hide the character.
@@ -114,5 +151,5 @@ export function createScene(container) {
     return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height, visible: v.z < 1 };
   }
 
-  return { renderer, scene, camera, controls, sun, ground, follow, frame, resize, pickGround, toScreen };
+  return { renderer, scene, camera, controls, sun, ground, track, update, azimuth, distance, frame, resize, pickGround, toScreen };
 }

@@ -1,24 +1,23 @@
 // The simulation behind the page, free of three.js: characters (wasm), the controller that writes
-// their trajectory queries (RL policy or baseline), and the time stepping. Time advances one
-// database frame at a time through the env's own step (Character.act, then Character.playFrame
-// until the step is over), so the page plays exactly what training and evaluation play; the
-// policy runs whenever a step ends.
+// their trajectory queries (RL policy, baseline, or the person's own steering), and the time stepping.
+// Time advances one database frame at a time through the env's own step (Character.act, then
+// Character.playFrame until the step is over), so the page plays exactly what training and
+// evaluation play; the policy runs whenever a step ends. The crowd is one wasm Crowd
+// (shared/crowd/crowd.h): members are obstacle tasks that sense each other, one call per frame.
 
 const xyz = (p) => (p && p.length !== undefined ? [p[0], p[1], p[2]] : [p.x, p.y, p.z]);
-
-function mulberry32(seed) {  // small seeded RNG for crowd targets
-  let a = seed >>> 0;
-  return () => { a = (a + 0x6d2b79f5) >>> 0; let t = a; t = Math.imul(t ^ (t >>> 15), t | 1); t ^= t + Math.imul(t ^ (t >>> 7), t | 61); return ((t ^ (t >>> 14)) >>> 0) / 4294967296; };
-}
+export const CONTROLLERS = ['rl', 'baseline', 'steer'];
 
 export class World {
-  // policies: { plane: Policy|null, obstacles: Policy|null }
+  // policies: { plane: Policy|null, obstacles: Policy|null } (obstacles may arrive later: setPolicy)
   constructor(M, db, index, policies, { seed = 1, crowdSize = 50 } = {}) {
     this.M = M; this.db = db; this.index = index; this.policies = policies;
-    this.seed = seed; this.crowdSize = crowdSize; this.rng = mulberry32(seed);
+    this.seed = seed; this.crowdSize = crowdSize;
     this.mode = 'plane'; this.controller = policies.plane ? 'rl' : 'baseline';
-    this.level = 0; this.agents = []; this.simTime = 0; this.clock = 0;
+    this.level = 0; this.agents = []; this.crowd = null; this.simTime = 0; this.clock = 0; this.frameCount = 0;
     this.searchMicros = 0; this.policyMs = 0; this.policyRuns = 0; this.episode = 0;
+    this.footLock = true; this.avoidance = true;
+    this.steer = { vx: 0, vz: 0, fx: 0, fz: 0 };  // the person's desired world velocity and facing
     // Obstacle task, RL policy: the run-time search among the policy's own proposals
     // (shared/env/proposal_search.h): its action while a 2 s look-ahead survives it, else the best of
     // `proposals - 1` samples around it. 21 (not the eval's 41) keeps a step that needs the samples
@@ -27,44 +26,59 @@ export class World {
     this.searchStats = { steps: 0, sampled: 0, ms: 0, totalMs: 0, worstMs: 0 };  // ms: running mean (HUD)
     this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
     this.counts = { collision: 0, success: 0, timeout: 0 };
+    this.crowdMs = 0;  // running mean of the crowd's simulation per drawn frame
+    this.scheduled = [];  // [frame, x, z]: targets set at a given simulated frame (replayed links)
     this.setMode('plane');
   }
 
-  _envOf(mode) { return mode === 'obstacles' ? 'obstacles' : 'plane'; }
-  policy() { return this.controller === 'rl' ? this.policies[this._envOf(this.mode)] || null : null; }
+  _envOf(mode) { return mode === 'plane' ? 'plane' : 'obstacles'; }
+  // Which policy a mode runs: the crowd runs the obstacle policy (its members sense each other).
+  policyFor(mode) { return this.policies[this._envOf(mode)] || null; }
+  policy() { return this.controller === 'rl' ? this.policyFor(this.mode) : null; }
+  setPolicy(task, p) { this.policies[task] = p; }
 
   setMode(mode) {
     if (!['plane', 'obstacles', 'crowd'].includes(mode)) throw new Error(`unknown mode '${mode}'`);
-    for (const a of this.agents) a.ch.delete();
-    this.agents = [];
+    this._free();
     this.mode = mode;
-    const n = mode === 'crowd' ? this.crowdSize : 1;
-    for (let i = 0; i < n; i++) {
-      const ch = new this.M.Character(this.db, this.index, this._envOf(mode), this.seed + i);
-      if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next reset
-      ch.reset(this.seed + i);
-      const agent = { ch, action: new Float32Array(12), traj: new Float32Array(12), target: [0, 0], frame: 0, rejected: false };
-      this.agents.push(agent);
-      if (mode === 'crowd') {
-        // Spread the crowd out: each starts on its own reset pose, targets are drawn around the origin.
-        this._retargetCrowd(agent, 12);
-      } else if (mode === 'plane') {
-        const r = xyz(ch.rootPosition());
-        this.setTarget(r[0] + 0.5, r[2] + 4);
-      }
+    this.simTime = 0; this.clock = 0; this.frameCount = 0;
+    if (mode === 'crowd') {
+      this.crowd = new this.M.Crowd(this.db, this.index, this.crowdSize, this.seed, { avoidance: this.avoidance, footLock: this.footLock });
+      this.frameSeconds = this.crowd.frameSeconds();
+      if (this.controller === 'steer') this.controller = this.policyFor('crowd') ? 'rl' : 'baseline';
+      return;
     }
-    if (mode === 'obstacles') this._readGoal(this.agents[0]);
-    this.frameSeconds = this.agents[0].ch.frameSeconds();
+    const ch = new this.M.Character(this.db, this.index, this._envOf(mode), this.seed);
+    if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next reset
+    ch.reset(this.seed);
+    ch.setFootLock(this.footLock);
+    this.agents.push({ ch, action: new Float32Array(12), traj: new Float32Array(12), target: [0, 0], frame: 0, rejected: false });
+    if (mode === 'plane') {
+      const r = xyz(ch.rootPosition());
+      this.setTarget(r[0] + 0.5, r[2] + 4);
+    } else {
+      this._readGoal(this.agents[0]);
+    }
+    this.frameSeconds = ch.frameSeconds();
   }
 
   setController(c) {
-    if (c !== 'rl' && c !== 'baseline') throw new Error(`unknown controller '${c}'`);
-    if (c === 'rl' && !this.policies[this._envOf(this.mode)]) throw new Error(`no RL policy loaded for the ${this._envOf(this.mode)} task`);
+    if (!CONTROLLERS.includes(c)) throw new Error(`unknown controller '${c}'`);
+    if (c === 'rl' && !this.policyFor(this.mode)) throw new Error(`no RL policy loaded for the ${this._envOf(this.mode)} task`);
+    if (c === 'steer' && this.mode === 'crowd') throw new Error('the crowd walks by itself: steering drives one character (plane or obstacles)');
     this.controller = c;
   }
 
   setSearch(on) { this.search.on = !!on; }
   searching() { return this.search.on && this.mode === 'obstacles' && !!this.policy(); }
+  setFootLock(on) {
+    this.footLock = !!on;
+    for (const a of this.agents) a.ch.setFootLock(this.footLock);
+    this.crowd?.setFootLock(this.footLock);
+  }
+  setAvoidance(on) { this.avoidance = !!on; this.crowd?.setAvoidance(this.avoidance); this.crowd?.clearStats(); }
+  // The person's stick: desired world velocity (m/s) and facing; facing (0, 0) keeps the facing.
+  setSteer(vx, vz, fx = vx, fz = vz) { Object.assign(this.steer, { vx, vz, fx, fz }); }
 
   // A new level starts a new episode at once (the env applies a level from its next reset), so what
   // the panel says is what is on screen.
@@ -83,82 +97,138 @@ export class World {
 
   setTarget(x, z) {
     if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('target must be finite');
+    if (this.mode === 'crowd') {
+      // The whole crowd heads for the click, each to its own spot around it (a sunflower spiral).
+      for (let i = 0; i < this.crowd.size(); i++) {
+        const ang = i * 2.39996, r = 0.9 * Math.sqrt(i);
+        this.crowd.setGoal(i, x + Math.cos(ang) * r, z + Math.sin(ang) * r);
+      }
+      return;
+    }
     const a = this.agents[0];
     a.ch.setGoal(x, z);
     a.target = [x, z];  // the policy sees it when the step playing ends (within 0.2 s)
   }
-
-  _retargetCrowd(agent, radius) {
-    const r = xyz(agent.ch.rootPosition());
-    const ang = this.rng() * Math.PI * 2, d = 2 + this.rng() * radius;
-    let x = r[0] + Math.cos(ang) * d, z = r[2] + Math.sin(ang) * d;
-    // Keep the crowd near the origin so it stays on screen.
-    if (Math.hypot(x, z) > 14) { x *= 0.4; z *= 0.4; }
-    agent.ch.setGoal(x, z);
-    agent.target = [x, z];
-  }
+  // A target to set when simulated frame `frame` starts (a shared link replays its clicks).
+  schedule(frame, x, z) { this.scheduled.push([frame, x, z]); this.scheduled.sort((a, b) => a[0] - b[0]); }
 
   // Advances simulated time by `dt` seconds, one database frame at a time; characters whose step
   // is over act first (one batched policy call).
   async advance(dt) {
     this.clock += dt;
     while (this.clock >= this.frameSeconds - 1e-9) {
-      const idle = this.agents.filter((a) => !a.ch.stepping());
-      if (idle.length) await this._rlStep(idle);
-      for (const a of this.agents) if (a.ch.playFrame()) this._afterStep(a);
+      await this.stepFrame();
       this.clock -= this.frameSeconds;
-      this.simTime += this.frameSeconds;
     }
   }
 
-  async _rlStep(agents) {
-    const policy = this.policy();
-    const n = agents.length;
-    let actions = null;
-    if (policy) {
-      const size = policy.obsSize, batch = new Float32Array(n * size);
-      agents.forEach((a, i) => batch.set(a.ch.observe().subarray(0, size), i * size));
-      actions = await policy.run(batch, n);  // one batched call for the whole crowd
-      this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
+  // One database frame for everybody.
+  async stepFrame() {
+    while (this.scheduled.length && this.scheduled[0][0] <= this.frameCount) { const [, x, z] = this.scheduled.shift(); this.setTarget(x, z); }
+    if (this.crowd) {
+      await this._crowdActs();
+      this.crowd.playFrame();
+    } else {
+      const a = this.agents[0];
+      if (!a.ch.stepping()) await this._rlStep(a);
+      if (a.ch.playFrame()) this._afterStep(a);
     }
-    let us = 0;
-    agents.forEach((a, i) => {
-      a.action = actions ? Float32Array.from(actions.subarray(i * 12, i * 12 + 12)) : Float32Array.from(a.ch.baselineAction());
-      a.proposal = null;  // the policy's own action, when the search played a sample instead
-      if (policy && this.search.on && this.mode === 'obstacles' && a.action.every(Number.isFinite)) {
-        const s = a.ch.searchProposals(a.action, this.search.proposals, this.search.std);
-        const st = this.searchStats;
-        st.steps++; st.sampled += s.proposal > 0 ? 1 : 0;
-        const ms = s.micros / 1000;
-        st.ms += (ms - st.ms) * (st.steps > 1 ? 0.1 : 1);
-        st.totalMs += ms; st.worstMs = Math.max(st.worstMs, ms);
-        if (s.proposal > 0) { a.proposal = Float32Array.from(a.ch.trajectoryWorld(a.action)); a.action = Float32Array.from(s.action); }
-      }
-      const r = a.ch.act(a.action);
-      a.frame = r.frame; a.rejected = r.rejected;
-      us += a.ch.lastSearchMicros();
-      a.traj = Float32Array.from(a.ch.trajectoryWorld(a.action));
-    });
+    this.frameCount++;
+    this.simTime += this.frameSeconds;
+  }
+
+  // Plays frames until the step playing now is over (the inspector's "one RL step").
+  async stepRl() {
+    if (this.crowd) return this.stepFrame();
+    do await this.stepFrame(); while (this.agents[0].ch.stepping());
+  }
+
+  async _crowdActs() {
+    const c = this.crowd, k = c.idleCount();
+    if (!k) return;
+    const policy = this.policy();
+    if (policy) {
+      const obs = Float32Array.from(c.observeIdle());
+      const actions = await policy.run(obs, k);  // one batched call for the members whose step ended
+      this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
+      c.actIdle(actions);
+    } else {
+      c.actIdle(Float32Array.from(c.baselineIdle()));
+    }
+  }
+
+  _action(a) {
+    if (this.controller === 'steer') {
+      const s = this.steer;
+      return Float32Array.from(a.ch.steeringAction(s.vx, s.vz, s.fx, s.fz));
+    }
+    return Float32Array.from(a.ch.baselineAction());
+  }
+
+  async _rlStep(a) {
+    const policy = this.policy();
+    if (policy) {
+      const obs = a.ch.observe().subarray(0, policy.obsSize);
+      a.action = Float32Array.from(await policy.run(Float32Array.from(obs), 1));
+      this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
+    } else {
+      a.action = this._action(a);
+    }
+    a.proposal = null;  // the policy's own action, when the search played a sample instead
+    if (policy && this.search.on && this.mode === 'obstacles' && a.action.every(Number.isFinite)) {
+      const s = a.ch.searchProposals(a.action, this.search.proposals, this.search.std);
+      const st = this.searchStats;
+      st.steps++; st.sampled += s.proposal > 0 ? 1 : 0;
+      const ms = s.micros / 1000;
+      st.ms += (ms - st.ms) * (st.steps > 1 ? 0.1 : 1);
+      st.totalMs += ms; st.worstMs = Math.max(st.worstMs, ms);
+      if (s.proposal > 0) { a.proposal = Float32Array.from(a.ch.trajectoryWorld(a.action)); a.action = Float32Array.from(s.action); }
+    }
+    const r = a.ch.act(a.action);
+    a.frame = r.frame; a.rejected = r.rejected;
+    a.traj = Float32Array.from(a.ch.trajectoryWorld(a.action));
     // Timers are coarse in browsers (often 0.1 ms): show a running average.
-    this.searchMicros += (us / n - this.searchMicros) * (this.searchMicros ? 0.1 : 1);
+    this.searchMicros += (a.ch.lastSearchMicros() - this.searchMicros) * (this.searchMicros ? 0.1 : 1);
   }
 
   // A step is over: the env says how (Character.lastStep).
   _afterStep(a) {
-    if (this.mode === 'obstacles') {
-      const s = a.ch.lastStep();
-      if (s.done) {
-        const ev = s.collision ? 'collision' : s.success ? 'success' : 'timeout';
-        this.events.push(ev); this.counts[ev]++;
-        this._newEpisode(a);
-      }
-    } else if (this.mode === 'crowd') {
-      if (a.ch.goalDistance() < 0.5) this._retargetCrowd(a, 10);
+    if (this.mode !== 'obstacles') return;
+    const s = a.ch.lastStep();
+    if (s.done) {
+      const ev = s.collision ? 'collision' : s.success ? 'success' : 'timeout';
+      this.events.push(ev); this.counts[ev]++;
+      this._newEpisode(a);
     }
   }
 
-  rootPosition(i = 0) { return xyz(this.agents[i].ch.rootPosition()); }
+  count() { return this.crowd ? this.crowd.size() : 1; }
+  rootPosition(i = 0) {
+    if (this.crowd) { const r = this.crowd.roots(); return [r[4 * i], 0, r[4 * i + 1]]; }
+    return xyz(this.agents[i].ch.rootPosition());
+  }
+  // Ground box of what the camera should frame: the character and its target, or the crowd.
+  bounds() {
+    if (this.crowd) {
+      const r = this.crowd.roots(), n = this.crowd.size();
+      let x0 = Infinity, z0 = Infinity, x1 = -Infinity, z1 = -Infinity;
+      for (let i = 0; i < n; i++) { x0 = Math.min(x0, r[4 * i]); x1 = Math.max(x1, r[4 * i]); z0 = Math.min(z0, r[4 * i + 1]); z1 = Math.max(z1, r[4 * i + 1]); }
+      return [x0, z0, x1, z1];
+    }
+    const p = this.rootPosition(0), t = this.agents[0].target;
+    // The target counts while it is within a walk of a few seconds; a far click only pulls the view.
+    const dx = t[0] - p[0], dz = t[1] - p[2], d = Math.hypot(dx, dz), k = d > 8 ? 8 / d : 1;
+    const tx = p[0] + dx * k, tz = p[2] + dz * k;
+    return [Math.min(p[0], tx), Math.min(p[2], tz), Math.max(p[0], tx), Math.max(p[2], tz)];
+  }
+  skin() { return this.crowd ? this.crowd.skin() : this.agents[0].ch.skin(); }
   obstacles() { return this.mode === 'obstacles' ? Float32Array.from(this.agents[0].ch.obstacles()) : new Float32Array(0); }
 
-  dispose() { for (const a of this.agents) a.ch.delete(); this.agents = []; }
+  _free() {
+    for (const a of this.agents) a.ch.delete();
+    this.agents = [];
+    this.crowd?.delete();
+    this.crowd = null;
+  }
+  dispose() { this._free(); }
 }
