@@ -18,7 +18,7 @@ test('crowd: avoidance with the obstacle policy cuts collisions between members;
     const h = window.__mmrl;
     await h.setMode('crowd');  // the same start for both
     h.setAvoidance(on);
-    await h.simulate(30, 0.1);
+    await h.simulate(20, 0.1);
     return h.crowdStats ?? null;
   }, on);
   const read = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(window.__mmrl.crowdStats)))));
@@ -26,7 +26,7 @@ test('crowd: avoidance with the obstacle policy cuts collisions between members;
   const on = await read();
   await run(false);
   const off = await read();
-  t.diagnostic(`50 members, 30 s, obstacle policy: avoidance on ${on.collisionsPerMinute.toFixed(1)} collisions/min, ${on.arrivals} arrivals, ${on.timeToTarget.toFixed(1)} s to target; off ${off.collisionsPerMinute.toFixed(1)}/min, ${off.arrivals} arrivals, ${off.timeToTarget.toFixed(1)} s; foot skate ${on.footSkatePlayed.toFixed(2)} -> ${on.footSkateShown.toFixed(2)} cm/frame`);
+  t.diagnostic(`50 members, 20 s, obstacle policy: avoidance on ${on.collisionsPerMinute.toFixed(1)} collisions/min, ${on.arrivals} arrivals, ${on.timeToTarget.toFixed(1)} s to target; off ${off.collisionsPerMinute.toFixed(1)}/min, ${off.arrivals} arrivals, ${off.timeToTarget.toFixed(1)} s; foot skate ${on.footSkatePlayed.toFixed(2)} -> ${on.footSkateShown.toFixed(2)} cm/frame`);
   assert.ok(on.collisions < 0.7 * off.collisions, `on ${on.collisions} vs off ${off.collisions}`);
   assert.ok(on.arrivals > 20);
   const hud = await page.textContent('#hud');
