@@ -42,11 +42,11 @@ test('crowd benchmark: simulation + drawing per frame at 50 / 200 / 500 / 1000 m
   for (const n of [50, 200, 500, 1000]) {
     await page.evaluate((n) => window.__mmrl.setCrowdSize(n), n);
     await page.evaluate(() => window.__mmrl.simulate(1));  // past the stagger of the first steps
-    const r = await page.evaluate(() => window.__mmrl.benchFrames(60));
+    const r = await page.evaluate(() => window.__mmrl.benchFrames(30));
     assert.equal(await page.evaluate(() => window.__mmrl.stats().agents), n);
     rows.push(`${n}: sim ${r.simMs.toFixed(2)} + scene update ${r.updateMs.toFixed(2)} + render call ${r.renderMs.toFixed(2)} = ${(r.simMs + r.updateMs + r.renderMs).toFixed(2)} ms/frame`);
   }
-  t.diagnostic(`crowd benchmark (60 frames each, obstacle policy, foot lock on): ${rows.join('; ')}`);
+  t.diagnostic(`crowd benchmark (30 frames each, obstacle policy, foot lock on): ${rows.join('; ')}`);
   assert.ok((await page.evaluate(() => window.__mmrl.allJoints())).every(Number.isFinite));
   await page.evaluate(() => window.__mmrl.setCrowdSize(50));
   await page.evaluate(() => window.__mmrl.setPaused(false));

@@ -50,8 +50,15 @@ Object.defineProperty(hook, 'policies', { get: () => ({ plane: !!world?.policies
 Object.defineProperty(hook, 'database', { get: () => data.db && ({ name: data.name, source: data.source, frames: data.db.frames(), joints: data.db.joints(), id: data.db.id() }) });
 window.__mmrl = hook;
 
+// Simulation and everything that replaces the world or its characters (mode, data set) run one at a time:
+// an advance awaiting the policy never resumes on characters a mode switch has freed.
 let simQueue = Promise.resolve();
-const simulate = (dt) => (simQueue = simQueue.then(() => world.advance(dt)));
+function exclusive(fn) {
+  const p = simQueue.catch(() => {}).then(fn);
+  simQueue = p.catch(() => {});
+  return p;
+}
+const simulate = (dt) => exclusive(() => world.advance(dt));
 
 function renderOnce() { if (!contextLost) view.renderer.render(view.scene, view.camera); }
 renderOnce();  // the ground and sky show while the core loads, and behind any error panel
@@ -126,7 +133,7 @@ async function start() {
   world.setSearch(params.get('search') !== '0');
   if (params.get('footLock') === '0') world.setFootLock(false);
   buildViews();
-  await applyMode(mode, true, params.get('controller') || 'rl');
+  await applyModeNow(mode, true, params.get('controller') || 'rl');
   for (const c of (params.get('clicks') || '').split(',').filter(Boolean)) {
     const [f, x, z] = c.split(':').map(Number);
     if ([f, x, z].every(Number.isFinite)) { world.schedule(f, x, z); clicks.push([f, x, z]); }
@@ -173,7 +180,10 @@ function refreshPanel() {
 
 // `controller`: the one to keep (the one in use by default) when this mode has a policy for it;
 // otherwise the baseline takes over.
-async function applyMode(mode, initial = false, controller = world.controller) {
+function applyMode(mode, initial = false, controller = world.controller) {
+  return exclusive(() => applyModeNow(mode, initial, controller));
+}
+async function applyModeNow(mode, initial = false, controller = world.controller) {
   const before = world.mode;
   if (mode !== 'plane' && !world.policies.obstacles) world.setPolicy('obstacles', await policyFor('obstacles'));
   try { world.setMode(mode); } catch (e) { if (!initial) ui.error('mode', e); world.setMode('plane'); }
@@ -201,9 +211,14 @@ function setController(c) {
 }
 
 // The other data set: its database (downloaded now, gunzipped), its index, its policies, its mannequin.
-async function switchDataset(name) {
+function switchDataset(name) {
+  return exclusive(() => switchDatasetNow(name));
+}
+let switching = false;  // the world is being replaced: frames are not drawn
+async function switchDatasetNow(name) {
   if (name === data.name) return;
   const t0 = performance.now();
+  switching = true;
   ui.loading(`Loading the ${manifest.datasets?.[name]?.label || name} data set…`);
   try {
     const next = await loadDataset(name);
@@ -214,11 +229,12 @@ async function switchDataset(name) {
     world = new World(M, data.db, data.index, policies, { seed: world.seed, crowdSize: world.crowdSize });
     world.setFootLock(footLock);
     buildViews();
-    await applyMode(mode, true, controller);
+    await applyModeNow(mode, true, controller);
     hook.timings.datasetSwitchMs = performance.now() - t0;
   } catch (e) {
     ui.error(`data set ${name}`, e);
   }
+  switching = false;
   ui.loading('');
   refreshPanel();
   saveUrl();
@@ -294,7 +310,7 @@ function saveUrl() {
 async function stepOnce(kind) {
   settings.paused = true;
   timeline.live(); settings.scrub = 0;
-  await (simQueue = simQueue.then(() => (kind === 'rl' ? world.stepRl() : world.stepFrame())));
+  await exclusive(() => (kind === 'rl' ? world.stepRl() : world.stepFrame()));
   draw(0);
   refreshPanel();
 }
@@ -314,7 +330,7 @@ async function tick(now) {
   fpsFrames++;
   if (now - fpsStart >= 1000) { fps = (fpsFrames * 1000) / (now - fpsStart); fpsFrames = 0; fpsStart = now; }
   try {
-    if (!document.hidden) {
+    if (!document.hidden && !switching) {
       const drive = steering.poll();  // keys, gamepad stick, touch stick: desired velocity and facing
       if (world.controller === 'steer') world.setSteer(drive.vx, drive.vz, drive.fx, drive.fz);
       if (!settings.paused) {
@@ -382,7 +398,7 @@ function draw(dt) {
     ui.hud([
       ['fps', fps.toFixed(0)],
       ['search', `${world.searchMicros.toFixed(0)} µs`],
-      ['controller', world.controller === 'steer' ? 'you' : world.policy() ? `policy ${world.policyMs.toFixed(2)} ms` : 'baseline'],
+      ['policy', world.controller === 'steer' ? 'you steer' : world.policy() ? `${world.policyMs.toFixed(2)} ms` : 'baseline'],
       ...(world.searching() ? [['look-ahead', `${world.searchStats.ms.toFixed(1)} ms, sample ${(100 * world.searchStats.sampled / Math.max(1, world.searchStats.steps)).toFixed(0)}%`]] : []),
       ['speed', `${a0.ch.speed().toFixed(2)} m/s`],
       ['to target', `${a0.ch.goalDistance().toFixed(2)} m`],
@@ -449,7 +465,7 @@ Object.assign(hook, {
     const s = { sim: 0, update: 0, render: 0 };
     for (let i = 0; i < n; i++) {
       const t0 = performance.now();
-      await (simQueue = simQueue.then(() => world.stepFrame()));
+      await exclusive(() => world.stepFrame());
       const t1 = performance.now();
       draw(1 / 60);
       const t2 = performance.now();
