@@ -322,6 +322,8 @@ function scrub(seconds) {
   draw(0);
 }
 
+let redraw = false, lastDrawn = 0;
+view.controls.addEventListener('change', () => { redraw = true; });
 let last = performance.now(), fps = 0, flashUntil = 0, fpsFrames = 0, fpsStart = performance.now();
 async function tick(now) {
   const dt = Math.min((now - last) / 1000, 0.1);  // a long gap (tab switch, debugger) is not simulated
@@ -338,9 +340,14 @@ async function tick(now) {
         await simulate(dt * settings.speed);
         hook.timings.simMs = performance.now() - t0;
       }
-      const t1 = performance.now();
-      draw(dt);
-      hook.timings.drawMs = performance.now() - t1;
+      // Paused, nothing changes but the camera: draw a few times a second, or when the user moves it
+      // (software GL spends seconds on a big crowd's frame; the CPU is better left to the rest).
+      if (!settings.paused || redraw || now - lastDrawn > 250) {
+        redraw = false; lastDrawn = now;
+        const t1 = performance.now();
+        draw(dt);
+        hook.timings.drawMs = performance.now() - t1;
+      }
     }
   } catch (e) {
     ui.error('simulation stopped', e);
