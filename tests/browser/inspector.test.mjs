@@ -49,7 +49,7 @@ test('the URL holds seed, mode, controller and clicks: a shared link replays the
   await page.evaluate(() => window.__mmrl.simulate(3));
   const url = page.url(), frame = await page.evaluate(() => window.__mmrl.frameCount());
   const end = await page.evaluate(() => window.__mmrl.rootPosition());
-  assert.match(url, /seed=3/); assert.match(url, /controller=baseline/); assert.match(url, /clicks=\d+:/);
+  assert.match(url, /seed=3/); assert.match(url, /controller=baseline/); assert.match(decodeURIComponent(url), /clicks=\d+:/);
   const copy = await env.browser.newPage();
   await copy.goto(url);
   await waitReady(copy, 60000);

@@ -27,7 +27,7 @@ test('obstacle mode runs 60 s simulated with no NaN in any joint', async (t) => 
   await waitReady(page);
   assert.equal(await panelShows(page, 'playback speed'), true);
   assert.equal(await panelShows(page, 'obstacle level'), false, 'the obstacle settings are hidden in the plane mode');
-  await page.evaluate(() => { window.__mmrl.setPaused(true); window.__mmrl.setMode('obstacles'); window.__mmrl.setLevel(3); });
+  await page.evaluate(async () => { window.__mmrl.setPaused(true); await window.__mmrl.setMode('obstacles'); window.__mmrl.setLevel(3); });
   assert.equal(await page.evaluate(() => window.__mmrl.mode), 'obstacles');
   assert.equal(await panelShows(page, 'obstacle level'), true);
   assert.equal(await panelShows(page, 'look-ahead search'), true);
@@ -56,9 +56,9 @@ test('obstacle mode runs 60 s simulated with no NaN in any joint', async (t) => 
 test('obstacle mode: the run-time search plays a sample only when the action would collide; it switches off', async (t) => {
   const { page, problems } = await openPage(env);
   await waitReady(page);
-  await page.evaluate(() => {
+  await page.evaluate(async () => {
     const h = window.__mmrl;
-    h.setPaused(true); h.setMode('obstacles'); h.setLevel(10); h.setController('rl');
+    h.setPaused(true); await h.setMode('obstacles'); h.setLevel(10); h.setController('rl');
   });
   await page.evaluate(() => window.__mmrl.simulate(20));
   const on = await page.evaluate(() => window.__mmrl.searchStats());
@@ -82,7 +82,7 @@ test('obstacle mode: the run-time search plays a sample only when the action wou
 test('crowd mode: 50 characters with their own targets stay finite and spread out', async (t) => {
   const { page, problems } = await openPage(env);
   await waitReady(page);
-  await page.evaluate(() => { window.__mmrl.setPaused(true); window.__mmrl.setMode('crowd'); });
+  await page.evaluate(async () => { window.__mmrl.setPaused(true); await window.__mmrl.setMode('crowd'); });
   assert.equal(await page.evaluate(() => window.__mmrl.stats().agents), 50);
   await runFinite(page, 10);
   const roots = await page.evaluate(() => {

@@ -131,6 +131,7 @@ async function start() {
   if (mode !== 'plane') policies.obstacles = await policyFor('obstacles');  // per-mode assets: fetched when needed
   world = new World(M, data.db, data.index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50) });
   world.setSearch(params.get('search') !== '0');
+  world.onFrame = recordFrame;
   if (params.get('footLock') === '0') world.setFootLock(false);
   buildViews();
   await applyModeNow(mode, true, params.get('controller') || 'rl');
@@ -228,6 +229,7 @@ async function switchDatasetNow(name) {
     const policies = { plane: await policyFor('plane'), obstacles: mode === 'plane' ? null : await policyFor('obstacles') };
     world = new World(M, data.db, data.index, policies, { seed: world.seed, crowdSize: world.crowdSize });
     world.setFootLock(footLock);
+    world.onFrame = recordFrame;
     buildViews();
     await applyModeNow(mode, true, controller);
     hook.timings.datasetSwitchMs = performance.now() - t0;
@@ -315,6 +317,13 @@ async function stepOnce(kind) {
   refreshPanel();
 }
 
+// Every simulated frame of one character goes into the timeline (what scrubbing shows).
+function recordFrame() {
+  if (world.crowd) return;
+  const a0 = world.agents[0];
+  timeline.record(world.frameCount, a0.ch.skin(), a0.ch.rootPosition());
+}
+
 // Paused: show the pose recorded `seconds` ago (<= 0), the simulation stays where it is.
 function scrub(seconds) {
   if (!settings.paused) { settings.paused = true; refreshPanel(); }
@@ -380,7 +389,6 @@ function draw(dt) {
     trajectory.group.visible = declined.group.visible = false;
   } else {
     const a0 = world.agents[0];
-    if (!settings.paused || timeline.isLive()) timeline.record(world.frameCount, a0.ch.skin(), a0.ch.rootPosition());
     person.setSkins(timeline.isLive() ? a0.ch.skin() : timeline.skin());
     const root = world.rootPosition(0);
     marker.group.position.set(a0.target[0], 0, a0.target[1]); marker.tick(dt);

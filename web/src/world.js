@@ -135,6 +135,7 @@ export class World {
     }
     this.frameCount++;
     this.simTime += this.frameSeconds;
+    this.onFrame?.();
   }
 
   // Plays frames until the step playing now is over (the inspector's "one RL step").
