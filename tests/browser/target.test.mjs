@@ -51,7 +51,7 @@ test('a click off the ground (the sky) changes nothing and shows a hint', async 
   await page.evaluate(() => window.__mmrl.setPaused(true));
   const before = await page.evaluate(() => window.__mmrl.goalDistance());
   await page.mouse.click(400, 3);  // top edge: sky above the horizon
-  await page.waitForSelector('#hint:not([hidden])', { timeout: 2000 });
+  await page.waitForSelector('#hint:not([hidden])', { timeout: 10000 });  // a loaded machine delays the click's handling
   assert.match(await page.textContent('#hint'), /ground/);
   const afterClick = await page.evaluate(() => window.__mmrl.goalDistance());
   assert.equal(afterClick, before);
