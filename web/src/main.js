@@ -276,10 +276,11 @@ const inspector = createInspector(document.getElementById('inspector'));
 function installInput() {
   const el = view.renderer.domElement;
   let down = null;
-  el.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY, t: performance.now() }; });
+  // Event time stamps, not handling time: a slow frame between press and release is not a long press.
+  el.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY, t: e.timeStamp }; });
   el.addEventListener('pointerup', (e) => {
     // A click or a tap, not an orbit drag: little movement, short press.
-    if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > (e.pointerType === 'touch' ? 12 : 6) || performance.now() - down.t > 600) return;
+    if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > (e.pointerType === 'touch' ? 12 : 6) || e.timeStamp - down.t > 600) return;
     down = null;
     const p = view.pickGround(e.clientX, e.clientY);
     if (!p) { ui.hint('Tap or click the ground to set a target', e.clientX, e.clientY); return; }
