@@ -11,11 +11,13 @@ APT_PACKAGES=(
   curl ca-certificates              # scripts/setup-node.sh fetches Node.js and npm from the npm registry
   libeigen3-dev catch2 libcli11-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp  # OpenBLAS: libtorch's small-MLP updates are ~6x faster than with reference BLAS
+  libgloo-dev                       # libtorch's c10d ProcessGroupGloo (distributed training) includes gloo's headers
   libonnx-dev
   emscripten node-acorn             # Debian's emscripten finds acorn only through NODE_PATH=/usr/share/nodejs
   chromium                          # browser tests (playwright-core drives it; never downloads a browser)
   gnuplot-nox                       # training curves as PNG/SVG
   assimp-testmodels                 # public BVH files the importer is checked on (tests/external)
+  clang libclang-rt-14-dev llvm     # fuzzers (libFuzzer) and sanitizer builds (ASan, UBSan, TSan); llvm-symbolizer
 )
 
 missing=()

@@ -1,6 +1,8 @@
 # Data flows one way: anim -> bvh -> synth -> db -> search -> matcher -> (pose, env) -> crowd.
+# io (files written atomically) is a leaf the writers use.
+mmrl_add_module(io)
 mmrl_add_module(anim)
-mmrl_add_module(bvh DEPS mmrl_anim)
+mmrl_add_module(bvh DEPS mmrl_anim mmrl_io)
 mmrl_add_module(synth DEPS mmrl_bvh)
 mmrl_add_module(db DEPS mmrl_synth)
 mmrl_add_module(search DEPS mmrl_db)
@@ -10,4 +12,4 @@ mmrl_add_module(pose DEPS mmrl_matcher)
 mmrl_add_module(crowd DEPS mmrl_env mmrl_pose)
 
 add_library(mmrl_core INTERFACE)
-target_link_libraries(mmrl_core INTERFACE mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env mmrl_pose mmrl_crowd)
+target_link_libraries(mmrl_core INTERFACE mmrl_io mmrl_anim mmrl_bvh mmrl_synth mmrl_db mmrl_search mmrl_matcher mmrl_env mmrl_pose mmrl_crowd)

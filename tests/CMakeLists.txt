@@ -10,6 +10,7 @@ add_library(mmrl_catch_main STATIC catch_main.cpp)
 target_link_libraries(mmrl_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(mmrl_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+mmrl_add_tests(io DEPS mmrl_io)
 mmrl_add_tests(anim DEPS mmrl_anim)
 mmrl_add_tests(bvh DEPS mmrl_bvh)
 mmrl_add_tests(synth DEPS mmrl_synth)
@@ -27,6 +28,23 @@ if(MMRL_BUILD_NATIVE)
   find_package(ONNX REQUIRED)
   mmrl_add_tests(ppo DEPS mmrl_ppo mmrl_eval mmrl_onnx mmrl_core)
   mmrl_add_tests(eval DEPS mmrl_eval mmrl_ppo mmrl_core)
+  # Training over ranks on 127.0.0.1; the fault tests run ranks as processes of mmrl_toy_rank.
+  mmrl_add_tests(dist DEPS mmrl_ppo mmrl_core)
+  add_executable(mmrl_toy_rank dist/toy_rank_main.cpp)
+  target_link_libraries(mmrl_toy_rank PRIVATE mmrl_ppo)
+  target_include_directories(mmrl_toy_rank PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(mmrl_dist_tests mmrl_toy_rank)
+  target_compile_definitions(mmrl_dist_tests PRIVATE MMRL_TOY_RANK="$<TARGET_FILE:mmrl_toy_rank>")
+  add_test(NAME "mmrl train --nproc 2: same run twice, resume, a killed rank named; bench train --data-parallel"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/train_cli_ranks.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/train_cli_ranks)
+  set_tests_properties("mmrl train --nproc 2: same run twice, resume, a killed rank named; bench train --data-parallel" PROPERTIES TIMEOUT 300)
+  add_test(NAME "bench train --seeds and experiment ablation over 2 ranks give one process's runs"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dist/spread_runs_cli.sh $<TARGET_FILE:mmrl> ${CMAKE_CURRENT_BINARY_DIR}/spread_runs_cli)
+  set_tests_properties("bench train --seeds and experiment ablation over 2 ranks give one process's runs" PROPERTIES TIMEOUT 300)
+  # The CLI as a user runs it: bad options and paths, kill -9 at every file write.
+  mmrl_add_tests(cli DEPS mmrl_onnx mmrl_core)
+  target_compile_definitions(mmrl_cli_tests PRIVATE MMRL_CLI="$<TARGET_FILE:mmrl>")
+  add_dependencies(mmrl_cli_tests mmrl)
 endif()
 
 # Public BVH files from Debian packages (scripts/setup.sh installs assimp-testmodels); skipped without them.

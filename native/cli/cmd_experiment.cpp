@@ -15,7 +15,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
+#include "native/cli/rank_runs.h"
 #include "native/onnx/onnx_export.h"
 #include "native/eval/baseline_controller.h"
 #include "native/eval/evaluate.h"
@@ -24,6 +28,7 @@
 #include "native/tasks/task_env.h"
 #include "native/ppo/trainer.h"
 #include "shared/env/curriculum.h"
+#include "shared/io/atomic_file.h"
 
 namespace {
 
@@ -36,6 +41,7 @@ struct Options {
   int seeds = 1, eval_episodes = 200, threads = 2;
   bool is_short = false, with_teacher = false;
   std::string out = "runs/ablation", config, db, cache = "runs/.cache";
+  cli::DistArgs dist;  // the 3 x seeds runs spread over the job's ranks
 };
 
 struct Variant { const char* name; const char* title; bool hit_reward, curriculum; };
@@ -68,7 +74,7 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
   c.curriculum = v.curriculum;
   ppo::validate(c);
   fs::create_directories(dir);
-  { std::ofstream(dir + "/config.json") << ppo::to_json(c) << "\n"; }
+  io::write_file_atomic(dir + "/config.json", ppo::to_json(c) + "\n");
   ppo::Trainer trainer(c, tasks::make_task_batch("obstacles", db, index, c.num_envs, {c.hit_reward, c.curriculum}));
   ppo::RunLog log(dir, -1);
   SeedRun r;
@@ -91,15 +97,50 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
       db, index, o, v.hit_reward,
       [&trainer](tasks::BatchEnv&, const float* obs, int n, float* actions) { trainer.act_mean(obs, n, actions); },
       c.eval_seed);
-  { std::ofstream(dir + "/eval.json") << "{\"success_ratio\":" << r.eval.success_ratio << ",\"collisions\":"
-                                      << r.eval.collisions << ",\"episodes\":" << r.eval.episodes
-                                      << ",\"time_mean\":" << r.eval.time_mean << "}\n"; }
+  {
+    std::ostringstream e;
+    e << "{\"success_ratio\":" << r.eval.success_ratio << ",\"collisions\":" << r.eval.collisions
+      << ",\"episodes\":" << r.eval.episodes << ",\"time_mean\":" << r.eval.time_mean << "}\n";
+    io::write_file_atomic(dir + "/eval.json", e.str());
+  }
+  return r;
+}
+
+// What rank 0 needs of a run another rank trained (its directory stays where it was trained).
+std::string run_to_json(const SeedRun& r) {
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& s : r.curve) curve.push_back({s.steps, s.mean_return, s.success_ratio, s.level});
+  return nlohmann::json{{"curve", curve}, {"level", r.level}, {"wall", r.wall},
+                        {"eval", {r.eval.success_ratio, r.eval.collisions, r.eval.episodes, r.eval.time_mean}}}
+      .dump();
+}
+
+SeedRun run_from_json(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  SeedRun r;
+  int it = 0;
+  for (const auto& c : j.at("curve")) {
+    ppo::IterationStats s;
+    s.iteration = ++it;
+    s.steps = c.at(0).get<int64_t>();
+    s.mean_return = c.at(1).get<double>();
+    s.success_ratio = c.at(2).get<double>();
+    s.level = c.at(3).get<int>();
+    r.curve.push_back(s);
+  }
+  r.level = j.at("level").get<int>();
+  r.wall = j.at("wall").get<double>();
+  const auto& e = j.at("eval");
+  r.eval.success_ratio = e.at(0).get<double>();
+  r.eval.collisions = e.at(1).get<int>();
+  r.eval.episodes = e.at(2).get<int>();
+  r.eval.time_mean = e.at(3).get<double>();
   return r;
 }
 
 // Per iteration over seeds: steps, return mean/min/max, success mean/min/max, level mean.
 void write_band_csv(const std::string& path, const std::vector<SeedRun>& runs) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "iteration,steps,return_mean,return_min,return_max,success_mean,success_min,success_max,level_mean\n";
   size_t iters = runs[0].curve.size();
   for (const SeedRun& r : runs) iters = std::min(iters, r.curve.size());
@@ -114,6 +155,7 @@ void write_band_csv(const std::string& path, const std::vector<SeedRun>& runs) {
     f << i + 1 << "," << runs[0].curve[i].steps << "," << rm << "," << rlo << "," << rhi << "," << sm << "," << slo
       << "," << shi << "," << lv << "\n";
   }
+  io::write_file_atomic(path, f.str());
 }
 
 std::string plot_script(const std::string& out, bool band) {
@@ -160,7 +202,7 @@ std::string over_seeds(const std::vector<SeedRun>& runs, const char* f, Get get)
   return fmt(f, m) + " [" + fmt(f, lo) + ".." + fmt(f, hi) + "]";
 }
 
-void run_ablation(Options o) {
+void run_ablation(Options o, cli::RankJob& job) {
   if (o.is_short) o.steps = std::min<int64_t>(o.steps, 98304);  // 24 iterations of 4096 steps
   if (o.steps <= 0 || o.seeds <= 0 || o.eval_episodes <= 0)
     throw std::invalid_argument("experiment: --steps, --seeds and --eval-episodes must be positive");
@@ -172,24 +214,32 @@ void run_ablation(Options o) {
   // The paper's ablation is about PPO's hit reward and curriculum: the teacher is off unless asked for.
   if (!o.with_teacher) base.teacher.clear();
   const auto t0 = Clock::now();
-  const Database db = tasks::run_database(o.db, o.cache);
+  const Database db = cli::rank_database(job, o.db, o.cache);
   const SearchIndex index(db);
   fs::create_directories(o.out);
-  std::printf("ablation: 3 configurations x %d seed(s) x %lld steps (%d envs x %d steps per iteration), config %s, "
-              "db %d frames, teacher %s; evaluation: %d fixed episodes at level 10 (seed %llu)\n",
-              o.seeds, static_cast<long long>(o.steps), base.num_envs, base.rollout_steps,
-              config.empty() ? "built-in" : config.c_str(), db.frames,
-              base.teacher.empty() ? "off" : base.teacher.c_str(), o.eval_episodes,
-              static_cast<unsigned long long>(base.eval_seed));
+  const bool lead = job.rank() == 0;
+  if (lead)
+    std::printf("ablation: 3 configurations x %d seed(s) x %lld steps (%d envs x %d steps per iteration), config %s, "
+                "db %d frames, teacher %s; evaluation: %d fixed episodes at level 10 (seed %llu)\n",
+                o.seeds, static_cast<long long>(o.steps), base.num_envs, base.rollout_steps,
+                config.empty() ? "built-in" : config.c_str(), db.frames,
+                base.teacher.empty() ? "off" : base.teacher.c_str(), o.eval_episodes,
+                static_cast<unsigned long long>(base.eval_seed));
   std::fflush(stdout);
 
+  // Run j: configuration j / seeds, seed j % seeds + 1; each rank trains its share (rank j % ranks).
+  const std::vector<std::string> done = cli::spread_runs(job, "ablation/run", 3 * o.seeds, [&](int j) {
+    const Variant& v = kVariants[j / o.seeds];
+    const int seed = j % o.seeds + 1;
+    return run_to_json(train_one(db, index, o, base, v, static_cast<uint64_t>(seed),
+                                 o.out + "/" + v.name + "/seed" + std::to_string(seed)));
+  });
+  if (!lead) return;
   std::vector<std::vector<SeedRun>> results;
-  for (const Variant& v : kVariants) {
+  for (int k = 0; k < 3; ++k) {
     std::vector<SeedRun> runs;
-    for (int k = 0; k < o.seeds; ++k)
-      runs.push_back(train_one(db, index, o, base, v, static_cast<uint64_t>(k + 1),
-                               o.out + "/" + v.name + "/seed" + std::to_string(k + 1)));
-    write_band_csv(o.out + "/" + v.name + "/curve.csv", runs);
+    for (int s = 0; s < o.seeds; ++s) runs.push_back(run_from_json(done[static_cast<size_t>(k * o.seeds + s)]));
+    write_band_csv(o.out + "/" + kVariants[k].name + "/curve.csv", runs);
     results.push_back(std::move(runs));
   }
   const eval::EvalResult baseline = evaluate_at_level10(db, index, o, true, eval::baseline_controller(), base.eval_seed);
@@ -215,11 +265,11 @@ void run_ablation(Options o) {
      << o.eval_episodes << " fixed evaluation episodes at level 10 (eval seed " << base.eval_seed
      << "), deterministic policy (action mean). Wall time of the whole experiment: " << fmt("%.0f", total)
      << " s.\n\n" << t.str() << "\n![ablation](ablation.png)\n";
-  { std::ofstream(o.out + "/results.md") << md.str(); }
+  io::write_file_atomic(o.out + "/results.md", md.str());
   std::printf("\n%s\n", t.str().c_str());
 
   const bool band = o.seeds > 1;
-  { std::ofstream(o.out + "/ablation.gp") << plot_script(o.out, band); }
+  io::write_file_atomic(o.out + "/ablation.gp", plot_script(o.out, band));
   const std::string cmd = "gnuplot '" + o.out + "/ablation.gp' 2>&1";
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::system(cmd.c_str()) == 0)
     std::printf("wrote %s/ablation.png, %s/results.md (%.0f s in all)\n", o.out.c_str(), o.out.c_str(), total);
@@ -233,18 +283,24 @@ mmrl::cli::Registrar reg("experiment", [](CLI::App& app) {
   CLI::App* exp = app.add_subcommand("experiment", "Experiments of the paper");
   exp->require_subcommand(1);
   CLI::App* cmd = exp->add_subcommand("ablation", "Obstacle task: ours vs no hit reward vs no curriculum");
-  cmd->add_option("--steps", o->steps, "env steps per configuration and seed")->capture_default_str();
-  cmd->add_option("--seeds", o->seeds, "seeds per configuration (1..K)")->capture_default_str();
+  cmd->add_option("--steps", o->steps, "env steps per configuration and seed")->capture_default_str()->check(mmrl::cli::in_range<int64_t>(1, ppo::kMaxTotalSteps));
+  cmd->add_option("--seeds", o->seeds, "seeds per configuration (1..K)")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100));
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
   cmd->add_flag("--short", o->is_short, "at most 98304 steps per configuration (about 10 minutes in all)");
   cmd->add_flag("--with-teacher", o->with_teacher, "keep the config's teacher (default: off, the paper's PPO)");
-  cmd->add_option("--eval-episodes", o->eval_episodes, "fixed evaluation episodes at level 10")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "torch threads")->capture_default_str();
+  cmd->add_option("--eval-episodes", o->eval_episodes, "fixed evaluation episodes at level 10")->capture_default_str()->check(mmrl::cli::in_range<int>(1, 100000));
+  cmd->add_option("--threads", o->threads, "teacher worker threads")->capture_default_str()->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--config", o->config, "PPO config (default configs/obstacles.json when present)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--db", o->db, "database file (default: the training default, cached)")->check(CLI::ExistingFile);
   cmd->add_option("--cache", o->cache, "cache of the default database")->capture_default_str();
-  cmd->callback([o] { run_ablation(*o); });
+  cli::add_dist_options(cmd, o->dist);
+  cmd->callback([o] {
+    cli::run_job(o->dist, "experiment-ablation", [&](cli::RankJob& job) {
+      run_ablation(*o, job);
+      job.finish();
+    });
+  });
 });
 
 }  // namespace

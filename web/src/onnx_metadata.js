@@ -12,8 +12,9 @@ function readVarint(bytes, pos) {
   return value;
 }
 
-// Calls field(number, wireType, start, end) for each field of the message in bytes[start, end).
-function forEachField(bytes, start, end, field) {
+// Calls field(number, start, end) for each length-delimited field of the message in bytes[start, end)
+// (the other wire types are skipped). Also used by onnx_checksum.js.
+export function forEachField(bytes, start, end, field) {
   const pos = { i: start };
   while (pos.i < end) {
     const key = readVarint(bytes, pos), number = Math.floor(key / 8), type = key & 7;

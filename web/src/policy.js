@@ -5,6 +5,7 @@ import ortMjs from 'onnxruntime-web/ort-wasm-simd-threaded.mjs?url';
 import ortWasm from 'onnxruntime-web/ort-wasm-simd-threaded.wasm?url';
 import { onnxMetadata } from './onnx_metadata.js';
 import { fetchBytes } from './fetch_bytes.js';
+import { verifyWeightsChecksum } from './onnx_checksum.js';
 
 let configured = null;
 // compressedWasm: the build's gzipped copy of onnxruntime's wasm (manifest.json), else the plain file.
@@ -62,6 +63,12 @@ export async function loadPolicy(url, obsSize, base = document.baseURI, expect =
   }
   let meta;
   try { meta = onnxMetadata(bytes); } catch (e) { throw new Error(`policy ${url} is not a valid ONNX model (${e.message})`); }
+  // Damaged weights are often still a valid model: only their checksum tells.
+  try {
+    verifyWeightsChecksum(bytes, `policy ${url}`);
+  } catch (e) {
+    throw new Error(`${e.message}; not loaded`);
+  }
   if (expect.task && meta.env && meta.env !== expect.task)
     throw new Error(`policy ${url} was trained for the ${meta.env} task, not ${expect.task}`);
   if (expect.databaseId && meta.database_id && meta.database_id !== expect.databaseId)
