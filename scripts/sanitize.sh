@@ -15,7 +15,7 @@ fi
 case "$kind" in
   asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
         targets=(mmrl_io_tests mmrl_anim_tests mmrl_bvh_tests mmrl_synth_tests mmrl_db_tests mmrl_search_tests mmrl_matcher_tests
-                 mmrl_env_tests mmrl_realdata_tests mmrl_import_tests mmrl_debian_bvh_check)
+                 mmrl_env_tests mmrl_pose_tests mmrl_crowd_tests mmrl_realdata_tests mmrl_import_tests mmrl_debian_bvh_check)
         select=(-LE "^(ppo|cli)$") ;;
   tsan) flags="-fsanitize=thread -fno-omit-frame-pointer"
         targets=(mmrl_search_tests)

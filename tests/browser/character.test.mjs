@@ -69,7 +69,8 @@ test('keyboard: a key takes the character over and walks it the way the camera l
   await page.waitForTimeout(200);  // a drawn frame reads the keys
   const c = await page.evaluate(() => window.__mmrl.camera());
   const p0 = await page.evaluate(() => window.__mmrl.rootPosition());
-  await page.evaluate(() => window.__mmrl.simulate(3));
+  // 4 s from standing: the data's start-up steps come first (no clip is skipped into mid-stride).
+  await page.evaluate(() => window.__mmrl.simulate(4));
   await page.keyboard.up('KeyW');
   const p1 = await page.evaluate(() => window.__mmrl.rootPosition());
   // Forward: from the camera towards its target, on the ground.
