@@ -6,21 +6,13 @@
 
 #include "shared/db/database.h"
 #include "shared/db/database_annex.h"
-#include "test_motion.h"
+#include "small_db.h"
 
 using namespace mmrl;
 
 namespace {
 
-Database small_db() {
-  Motion m;
-  m.skeleton = test::leg_skeleton();
-  m.clips.push_back(test::varied_walk(m.skeleton, 200, 0.2f));
-  m.clips.push_back(test::straight_walk(m.skeleton, 120, 1.0f, 1.0f));
-  DatabaseBuildOptions o;
-  o.mirror = false;
-  return build_database(m, test::leg_roles(), o);
-}
+using test::small_db;
 
 template <class T>
 bool same_quats(const std::vector<T>& a, const std::vector<T>& b) {

@@ -12,21 +12,13 @@
 #include "shared/db/database.h"
 #include "shared/db/database_check.h"
 #include "shared/db/database_payload.h"
-#include "test_motion.h"
+#include "small_db.h"
 
 using namespace mmrl;
 
 namespace {
 
-Database small_db() {
-  Motion m;
-  m.skeleton = test::leg_skeleton();
-  m.clips.push_back(test::varied_walk(m.skeleton, 200, 0.2f));
-  m.clips.push_back(test::straight_walk(m.skeleton, 120, 1.0f, 1.0f));
-  DatabaseBuildOptions o;
-  o.mirror = false;
-  return build_database(m, test::leg_roles(), o);
-}
+using test::small_db;
 
 // The damaged database goes through a file (the checksum is recomputed: the damage is in the values).
 std::string load_error(const Database& db) {
