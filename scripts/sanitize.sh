@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sanitizer builds of the ctest suites (clang): `asan` = ASan + UBSan on the core's suites (every suite but
-# ppo, eval and cli, which link libtorch; the public Debian BVH check too), `tsan` = ThreadSanitizer on the
+# Sanitizer builds of the ctest suites (clang): `asan` = ASan + UBSan on the core's suites (the tree configured
+# without the native part, so every suite tests/CMakeLists.txt adds outside it, the public Debian BVH check too;
+# ppo, eval, dist and cli link the Debian libtorch, which is not built with the sanitizers), `tsan` = ThreadSanitizer on the
 # search suite's batch search (the code that runs on threads; the other search tests take minutes under
 # TSan and start no thread).
 # Each builds into build/<kind>, runs ctest there and ends with ctest's summary line.
@@ -14,9 +15,8 @@ if command -v ccache >/dev/null && [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]; th
 fi
 case "$kind" in
   asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-        targets=(mmrl_io_tests mmrl_anim_tests mmrl_bvh_tests mmrl_synth_tests mmrl_db_tests mmrl_search_tests mmrl_matcher_tests
-                 mmrl_env_tests mmrl_pose_tests mmrl_crowd_tests mmrl_realdata_tests mmrl_import_tests mmrl_debian_bvh_check)
-        select=(-LE "^(ppo|cli)$") ;;
+        targets=(all)   # what the core configures: a new suite is built and run without being listed here
+        select=() ;;
   tsan) flags="-fsanitize=thread -fno-omit-frame-pointer"
         targets=(mmrl_search_tests)
         select=(-L "^search$" -R "batch search") ;;
