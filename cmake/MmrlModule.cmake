@@ -15,7 +15,9 @@ function(mmrl_add_module name)
   endif()
 endfunction()
 
-# tests/<name>/*_test.cpp -> one Catch2 executable per subsystem, discovered by ctest.
+# tests/<name>/*_test.cpp -> one Catch2 executable per subsystem, discovered by ctest. A test whose
+# name the discovery cannot pass back to Catch (a ';' splits a CMake list) would run nothing and pass:
+# "No test cases matched" fails it instead.
 function(mmrl_add_tests name)
   cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp)
@@ -28,5 +30,6 @@ function(mmrl_add_tests name)
     MMRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MMRL_MOCAP_DIR="${MMRL_MOCAP_DIR}")
   catch_discover_tests(mmrl_${name}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "MMRL_SKIPPED:" LABELS ${name})
+    PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "MMRL_SKIPPED:" FAIL_REGULAR_EXPRESSION "No test cases matched"
+               LABELS ${name})
 endfunction()

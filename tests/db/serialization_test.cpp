@@ -146,7 +146,7 @@ TEST_CASE("inconsistent sizes inside a valid checksum are rejected", "[db][io]")
   CHECK_THROWS_WITH(serialize_database(short_arrays), Catch::Contains("inconsistent"));
 }
 
-TEST_CASE("the annex carries provenance and the upper-body roles, outside the id; version 1 files still load", "[db][io]") {
+TEST_CASE("the annex carries provenance and the upper-body roles, outside the id, and version 1 files still load", "[db][io]") {
   Database db = small_db();
   const uint64_t id = db.id;
   db.provenance = {{"cmu16", {"frame 3: root popped 0.40 m (24 m/s); root path repaired"}}, {"synth", {}}};

@@ -65,6 +65,10 @@ TEST_CASE("a database with unplayable values is refused naming the field and the
        "feature range: dimension 3"},
       {"negative block weight", [&](Database& d) { d.block_weights[1] = -1; }, "block weights: block 1"},
       {"infinite skeleton offset", [&](Database& d) { d.skeleton.offsets[3].y() = inf; }, "skeleton offsets: joint 3"},
+      {"searchable exactly 60 frames before the clip's end (its +60 frame is the next clip's)",
+       [&](Database& d) { d.searchable[d.range_stops[0] - 60] = 1; },
+       "searchable: frame " + std::to_string(good.range_stops[0] - 60) + " (clip '" + good.clip_names[0] +
+           "') is marked searchable but its 60-frame look-ahead runs past the clip's end"},
       {"searchable near the clip's end",
        [&](Database& d) { d.searchable[d.range_stops[0] - 10] = 1; },
        "searchable: frame " + std::to_string(good.range_stops[0] - 10) + " (clip '" + good.clip_names[0] +
@@ -80,7 +84,7 @@ TEST_CASE("a database with unplayable values is refused naming the field and the
   }
 }
 
-TEST_CASE("a database without a searchable frame is refused as unusable; short clips are named", "[db][values]") {
+TEST_CASE("a database without a searchable frame is refused as unusable, short clips are named", "[db][values]") {
   Motion m;
   m.skeleton = test::leg_skeleton();
   m.clips.push_back(test::straight_walk(m.skeleton, 2, 1.0f, 0.0f));  // a 2-frame file

@@ -18,7 +18,7 @@ TEST_CASE("sample_goal: inside the square, never closer than the min distance", 
   }
 }
 
-TEST_CASE("finish_goal_step: success pays the bonus unless the action was rejected; timeout at max_steps",
+TEST_CASE("finish_goal_step: success pays the bonus unless the action was rejected, timeout at max_steps",
           "[env][goal]") {
   StepInfo reached;
   reached.reward = 0.5f;

@@ -103,7 +103,7 @@ TEST_CASE("hits count the action's trajectory points inside obstacles", "[env][o
   CHECK(env.count_hits(a.data()) == 0);  // near, not inside
 }
 
-TEST_CASE("hit reward: exp(-|g|) + exp(-hits); without it exp(-|g|)", "[env][obstacles]") {
+TEST_CASE("hit reward: exp(-|g|) + exp(-hits), without it exp(-|g|)", "[env][obstacles]") {
   ObstacleEnvConfig with, without;
   without.hit_reward = false;
   ObstacleEnv a(env_database(), env_index(), with), b(env_database(), env_index(), without);

@@ -54,7 +54,7 @@ TEST_CASE("an unwritable path is an error naming it, and the old file stays", "[
   CHECK(read(path) == "old");
 }
 
-TEST_CASE("a stale temporary is removed; appends grow the file record by record", "[io]") {
+TEST_CASE("a stale temporary is removed, appends grow the file record by record", "[io]") {
   const std::string dir = fresh_dir("append"), path = dir + "/log.csv";
   std::ofstream(path + ".tmp") << "half a checkpoint";
   CHECK(io::remove_stale_temporary(path));

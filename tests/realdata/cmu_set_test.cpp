@@ -60,7 +60,7 @@ TEST_CASE("data/cmu: manifest, credit line, at most 8 MB", "[realdata][cmu]") {
   CHECK_THAT(ss.str(), Catch::Contains("NSF EIA-0196217"));
 }
 
-TEST_CASE("data/cmu: every take imports with plausible motion; the known glitches are repaired", "[realdata][cmu]") {
+TEST_CASE("data/cmu: every take imports with plausible motion, the known glitches are repaired", "[realdata][cmu]") {
   std::set<std::string> repaired;
   for (const std::string& f : manifest_files()) {
     INFO(f);
