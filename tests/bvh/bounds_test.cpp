@@ -53,6 +53,17 @@ TEST_CASE("a frame count the clip cannot hold is refused, not allocated", "[bvh]
       "MOTION\nFrames: 100000000\nFrame Time: 0.01\n";
   const BvhDocument d = parse_bvh(text);
   CHECK_THROWS_WITH(import_bvh(d, "empty"), Catch::Contains("more than a clip may hold"));
+  // Frames within kMaxClipFrames, but frames x joints beyond kMaxClipJointFrames: 500,000 frames of a
+  // 101-joint chain would be 50 million joint poses.
+  std::string chain = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 0\n";
+  for (int j = 0; j < 100; ++j) chain += "JOINT j" + std::to_string(j) + "\n{\n OFFSET 0 0.01 0\n CHANNELS 0\n";
+  chain += "End Site\n{\n OFFSET 0 0.01 0\n}\n";
+  for (int j = 0; j < 101; ++j) chain += "}\n";
+  chain += "MOTION\nFrames: 500000\nFrame Time: 0.01\n";
+  const BvhDocument wide = parse_bvh(chain);
+  REQUIRE(static_cast<double>(wide.frames) * wide.joints.size() > kMaxClipJointFrames);
+  REQUIRE(wide.frames <= kMaxClipFrames);
+  CHECK_THROWS_WITH(import_bvh(wide, "wide"), Catch::Contains("more than a clip may hold"));
 }
 
 TEST_CASE("resampling refuses a length beyond the clip bounds", "[bvh][bounds][resample]") {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -138,4 +139,18 @@ TEST_CASE("every shipped policy carries its weights checksum and loads", "[onnx]
     ++n;
   }
   CHECK(n >= 3);  // plane, obstacles and the CMU plane policy
+}
+
+TEST_CASE("a policy file whose weights hold NaN is refused even when its checksum matches", "[onnx][checksum]") {
+  // The checksum proves the weights are the ones exported, not that they are numbers: a run that
+  // diverged exports NaN weights with a checksum that matches them.
+  onnx_policy::PolicyWeights w = small_weights();
+  w.layers[1].weight[5] = std::numeric_limits<float>::quiet_NaN();
+  ::onnx::ModelProto model;
+  onnx_policy::build_model(w, model);
+  std::string bytes;
+  model.SerializeToString(&bytes);
+  if (onnx_policy::stored_weights_checksum(bytes).empty()) bytes = onnx_policy::stamp_weights_checksum(bytes);
+  REQUIRE_NOTHROW(onnx_policy::verify_weights_checksum(bytes, "nan.onnx"));
+  CHECK_THROWS_WITH(OnnxPolicy::from_bytes(bytes, "nan.onnx"), Catch::Contains("holds NaN/inf"));
 }

@@ -67,9 +67,17 @@ TEST_CASE("a resumed log keeps the records its checkpoint covers and drops torn 
   CHECK(lines(read(dir + "/log.jsonl")) == 4);
   // A torn row whose first field reads as an early iteration ("1" of "12,...") is not kept either.
   std::ofstream(dir + "/log.csv", std::ios::app) << "1";
-  ppo::RunLog again(dir, 4);
-  CHECK(lines(read(dir + "/log.csv")) == 5);
-  CHECK_FALSE(fs::exists(dir + "/log.csv.tmp"));
+  {
+    ppo::RunLog again(dir, 4);
+    CHECK(lines(read(dir + "/log.csv")) == 5);
+    CHECK_FALSE(fs::exists(dir + "/log.csv.tmp"));
+  }
+  // Nor one torn after a few of its fields ("2,0.5,7" of a longer row): an early iteration, but not whole.
+  std::ofstream(dir + "/log.csv", std::ios::app) << "2,0.5,7";
+  ppo::RunLog third(dir, 4);
+  const std::string csv = read(dir + "/log.csv");
+  CHECK(lines(csv) == 5);
+  CHECK(csv.find("2,0.5,7") == std::string::npos);
 }
 
 TEST_CASE("run.json is replaced whole and read back, and a damaged one is named", "[ppo][log]") {

@@ -35,4 +35,14 @@ TEST_CASE("of equal-cost frames brute force and the index both return the first"
   CHECK(b.frame == 300);
   CHECK(i.frame == 300);
   CHECK(i.cost == 0.0f);
+  // More copies than a leaf holds: they fill several leaves, and a leaf visited after the first tie is
+  // still opened (its lowest partial cost equals the best, it does not exceed it) so the first frame wins.
+  Database many = test::feature_database(1500, FeatureKind::Uniform, 12);
+  for (int f = 1490; f >= 10; f -= 20) {
+    for (int d = 0; d < feature::kDims; ++d) many.features[f * feature::kDims + d] = many.features[700 * feature::kDims + d];
+    many.searchable[f] = 1;
+  }
+  const SearchIndex many_index(many);
+  CHECK(search_brute_force(many, many.feature(700)).frame == 10);
+  CHECK(many_index.search(many.feature(700)).frame == 10);
 }
