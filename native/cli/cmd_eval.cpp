@@ -96,12 +96,15 @@ void run_eval(const EvalArgs& a) {
     const eval::QualityEvalResult q =
         eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
     const MotionQuality data = captured_quality(db).report();
-    std::printf("%s", format_quality_table({{policy ? "policy" : a.controller, &q.motion, &q.arrival},
+    const std::string who = policy ? "policy" : a.controller;
+    std::printf("%s", format_quality_table({{who, &q.motion, &q.arrival},
+                                            {"foot-locked", &q.shown, nullptr},
                                             {"data as captured", &data, nullptr}})
                           .c_str());
     std::printf("  quality wall time %.2f s (%.0f s after each success under the arrival rule)\n", q.seconds,
                 qo.after_success);
     out["quality"] = nlohmann::json::parse(motion_quality_json(q.motion));
+    out["quality_foot_lock"] = nlohmann::json::parse(motion_quality_json(q.shown));
     out["arrival"] = nlohmann::json::parse(arrival_summary_json(q.arrival));
     out["data_as_captured"] = nlohmann::json::parse(motion_quality_json(data));
   }

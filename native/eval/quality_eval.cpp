@@ -5,6 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "shared/pose/display_pose.h"
+
 namespace mmrl::eval {
 namespace {
 
@@ -36,13 +38,18 @@ QualityEvalResult evaluate_quality(const tasks::EnvMaker& make, const eval::Cont
   const auto t0 = std::chrono::steady_clock::now();
   const int n = o.episodes;
   std::vector<std::unique_ptr<Env>> envs;
-  std::vector<QualityMeter> meters;
+  std::vector<QualityMeter> meters, shown;
+  std::vector<DisplayPose> displays;
   std::vector<ArrivalTracker> trackers;
   for (int i = 0; i < n; ++i) {
     envs.push_back(make());
     const Matcher& m = envs[i]->matcher();
     if (!m.config().full_pose) throw std::invalid_argument("evaluate_quality: the envs must play their full pose");
     meters.emplace_back(m.database(), o.thresholds);
+    if (o.foot_lock) {
+      shown.emplace_back(m.database(), o.thresholds);
+      displays.emplace_back(m.database(), o.foot_lock_config);
+    }
     trackers.emplace_back(m.database().fps, o.arrival_config);
   }
   const int d = envs[0]->observation_size(), A = Env::action_size();
@@ -52,12 +59,21 @@ QualityEvalResult evaluate_quality(const tasks::EnvMaker& make, const eval::Cont
     envs[i]->reset(rng);
     if (!envs[i]->target(goals[i])) throw std::invalid_argument("evaluate_quality: env '" + envs[i]->name() + "' has no target");
     Matcher& m = envs[i]->matcher();
-    meters[i].add(m);
     trackers[i].begin(goals[i], m.root_position());
     QualityMeter* meter = &meters[i];
     ArrivalTracker* tracker = &trackers[i];
-    m.set_frame_listener([meter, tracker](const Matcher& played) {
+    QualityMeter* shown_meter = o.foot_lock ? &shown[i] : nullptr;
+    DisplayPose* display = o.foot_lock ? &displays[i] : nullptr;
+    const float dt = 1.0f / m.database().fps;
+    auto measure = [meter, shown_meter, display, dt](const Matcher& played) {
       meter->add(played);
+      if (!display) return;
+      display->update(played, dt);
+      shown_meter->add(PlayedFrame{played.frame(), display->positions().data(), played.root_rotation()});
+    };
+    measure(m);
+    m.set_frame_listener([measure, tracker](const Matcher& played) {
+      measure(played);
       tracker->add_frame(played.root_position());
     });
   }
@@ -93,6 +109,10 @@ QualityEvalResult evaluate_quality(const tasks::EnvMaker& make, const eval::Cont
   QualityEvalResult r;
   for (int i = 1; i < n; ++i) meters[0].merge(meters[i]);
   r.motion = meters[0].report();
+  if (o.foot_lock) {
+    for (int i = 1; i < n; ++i) shown[0].merge(shown[i]);
+    r.shown = shown[0].report();
+  }
   for (const ArrivalTracker& t : trackers) r.runs.push_back(t.run());
   r.arrival = summarize_arrivals(r.runs);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

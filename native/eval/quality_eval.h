@@ -4,12 +4,15 @@
 // target it goes on for `after_success` seconds under the arrival rule (shared/env/arrival.h), as
 // the page plays it, so overshoot and coming to rest are measured. Episode i is reset with
 // mt19937_64(seed + i): the same episodes as eval::evaluate (VecEnv seeds env i with seed + i), so
-// success and time to target agree with it.
+// success and time to target agree with it. With `foot_lock`, each played frame also goes through the
+// page's DisplayPose (feet locked on contacts, shared/pose/display_pose.h) and a second meter measures
+// the pose as shown.
 #include <vector>
 
 #include "native/eval/evaluate.h"
 #include "native/tasks/task_env.h"
 #include "shared/env/arrival.h"
+#include "shared/pose/foot_lock.h"
 #include "shared/quality/arrival_tracker.h"
 #include "shared/quality/motion_quality.h"
 
@@ -22,10 +25,13 @@ struct QualityEvalOptions {
   ArrivalRule arrival;
   ArrivalConfig arrival_config;
   QualityThresholds thresholds;
+  bool foot_lock = true;  // also measure the pose as the page shows it, feet locked
+  FootLockConfig foot_lock_config;
 };
 
 struct QualityEvalResult {
-  MotionQuality motion;
+  MotionQuality motion;  // the animation as played
+  MotionQuality shown;   // the pose shown with foot lock (empty without QualityEvalOptions::foot_lock)
   ArrivalSummary arrival;
   std::vector<ArrivalRun> runs;  // per episode
   double seconds = 0;            // wall time
