@@ -2,7 +2,7 @@
 # Trains a default policy for the demo on one of its databases and installs it in web/public/policies/.
 # The commands and the figures of the shipped policies are in docs/POLICIES.md.
 #   scripts/train-default-policy.sh plane|obstacles     the synthesized set: policies/<env>.onnx
-#   scripts/train-default-policy.sh plane cmu           the CMU set: policies/<env>-<database id>.onnx
+#   scripts/train-default-policy.sh plane|obstacles cmu the CMU set: policies/<env>-<database id>.onnx
 set -euo pipefail
 cd "$(dirname "$0")/.."
 env=${1:?usage: scripts/train-default-policy.sh plane|obstacles [default|cmu]}
@@ -31,5 +31,12 @@ case "$set_name/$env" in
     id=$(mmrl db info "$db" | awk '/^id /{print $2}')
     mmrl train --env plane --steps 1000000 --threads 1 --seed 1 --db "$db" --out runs/plane-cmu
     cp runs/plane-cmu/policy.onnx "web/public/policies/plane-$id.onnx" ;;
-  *) echo "unknown env/data set '$set_name/$env' (default: plane, obstacles; cmu: plane)" >&2; exit 2 ;;
+  cmu/obstacles)
+    # The planner-taught recipe (step 1 of the synthesized set's) cut to 1 M steps, the cloning term fading
+    # over all of them; the page plays it with its run-time search (docs/POLICIES.md, "obstacles on the CMU set").
+    id=$(mmrl db info "$db" | awk '/^id /{print $2}')
+    mmrl train --env obstacles --config configs/obstacles.json --seed 2 --steps 1000000 --set bc_steps=1000000 \
+      --db "$db" --out runs/obstacles-cmu
+    cp runs/obstacles-cmu/policy.onnx "web/public/policies/obstacles-$id.onnx" ;;
+  *) echo "unknown env/data set '$set_name/$env' (plane or obstacles; default or cmu)" >&2; exit 2 ;;
 esac
