@@ -1,9 +1,11 @@
 // `mmrl click`: the page's plane mode replayed natively, for one user click: the character starts
 // as the page starts it (reset with --seed, target 0.5 m right and 4 m ahead of the start), walks
 // for --walk seconds, then a target is set --distance metres away at --angle degrees from its
-// facing (positive: to its left). The controller acts every 0.2 s as the page does (the matcher's
-// own search_and_transition) and, with the arrival rule, stops at the target. Prints the played
-// frames every 0.1 s and the quality report of the click.
+// facing (positive: to its left), on that frame. The env's step is played frame by frame as the
+// page's Character plays it (begin_step, the search, start_step, play_frame); the controller acts
+// every 0.2 s under the page's click rules (shared/env/click_target.h): a far target is
+// presented as training presents goals, and on arrival the character comes to rest at the target.
+// Prints the played frames every 0.1 s and the quality report of the click.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,7 +15,8 @@
 #include "native/cli/commands.h"
 #include "native/onnx/onnx_policy.h"
 #include "native/tasks/run_database.h"
-#include "shared/env/arrival.h"
+#include "shared/env/click_target.h"
+#include "shared/db/features.h"
 #include "shared/env/baseline.h"
 #include "shared/env/plane_env.h"
 #include "shared/quality/arrival_tracker.h"
@@ -28,6 +31,7 @@ struct ClickArgs {
   std::string policy, controller, db, cache = "runs/.cache", json;
   uint64_t seed = 1;
   float walk = 2.5f, distance = 6.0f, angle = 90.0f, seconds = 8.0f;
+  float present = -1.0f, brake = -1.0f, reach = -1.0f;  // < 0: the page's (plane_click_rule)
   bool arrival = true, trace = true;
 };
 
@@ -49,66 +53,82 @@ void run_click(const ClickArgs& a) {
   Matcher& m = env.matcher();
   env.set_goal(m.root_position() + Vec3(0.5f, 0.0f, 4.0f));
 
+  ClickTargetRule rule = plane_click_rule(config);
+  if (a.present >= 0.0f) rule.present_distance = a.present;
+  if (a.brake >= 0.0f) rule.brake_seconds = a.brake;
+  if (a.reach >= 0.0f) rule.arrival_reach_max = a.reach;
+  ClickTarget target(rule);
+  target.update(env);
   QualityMeter meter(db);
   ArrivalTracker tracker(db.fps);
-  bool clicked = false, arrived = false;
-  double t = 0;
-  int frames = 0;
   const int J = db.roles.hips;
-  m.set_frame_listener([&](const Matcher& played) {
-    ++frames;
-    t = frames / db.fps;
-    if (!clicked) return;
-    meter.add(played);
-    tracker.add_frame(played.root_position());
-    if (a.trace && frames % 6 == 0) {
-      const auto& p = played.world_positions();
-      const Vec3 g = env.goal() - played.root_position();
-      std::printf("%6.2f  frame %6d %-22s  root %6.2f %6.2f  yaw %7.1f  speed %5.2f  hips %.2f  ankles %.2f %.2f  to target %5.2f%s\n",
-                  t, played.frame(), db.clip_names[db.clip_of(played.frame())].c_str(), p[0].x(), p[0].z(),
-                  played.root_yaw() * 57.2958f, db.root_velocities[played.frame()].norm(), p[J].y(),
-                  p[db.roles.left_foot].y(), p[db.roles.right_foot].y(), std::hypot(g.x(), g.z()),
-                  arrived ? "  (arrived)" : "");
-    }
-  });
+  const int click_frame = static_cast<int>(std::lround(a.walk * db.fps));
+  const int end_frame = click_frame + static_cast<int>(std::lround(a.seconds * db.fps));
   std::vector<float> obs(env.observation_size());
-  float action[ActionLayout::kSize], clean[ActionLayout::kSize];
-  const float step = config.step_seconds;
-  const double end = a.walk + a.seconds;
-  while (t < end - 1e-6) {
-    if (!clicked && t >= a.walk - 1e-6) {
-      clicked = true;
+  float action[ActionLayout::kSize], query[feature::kDims];
+  StepInfo info;
+  bool stepping = false;
+  // Frame by frame as the page's World plays it: the click lands on its frame (mid-step, as a
+  // person's does), the controller acts when a step has ended.
+  for (int frame = 0; frame < end_frame; ++frame) {
+    if (frame == click_frame) {
       const float yaw = m.root_yaw() + a.angle * 3.14159265f / 180.0f;
       env.set_goal(m.root_position() + a.distance * Vec3(std::sin(yaw), 0.0f, std::cos(yaw)));
+      target.retarget();
       meter.add(m);
       tracker.begin(env.goal(), m.root_position());
-      arrived = false;
-      std::printf("click at %.2f s: target %.2f %.2f (%.1f m, %.0f deg)\n", t, env.goal().x(), env.goal().z(),
-                  a.distance, a.angle);
+      target.update(env);
+      if (target.reached()) tracker.mark_success();
+      std::printf("click at %.2f s: target %.2f %.2f (%.1f m, %.0f deg), presented at most %.2f m away\n",
+                  frame / db.fps, env.goal().x(), env.goal().z(), a.distance, a.angle, rule.present_distance);
     }
-    // The page's RL step: success is tested at the step, then the arrival rule takes over.
-    if (clicked && !arrived && env.goal_local().norm() < config.success_radius) {
-      arrived = a.arrival;
-      tracker.mark_success();
+    if (!stepping) {
+      if (target.stopping() && a.arrival) {
+        target.arrival_query(env, action);
+      } else if (policy) {
+        target.observe(env, obs.data());
+        policy->run(obs.data(), 1, action);
+      } else {
+        baseline_action(m, env.goal(), BaselineConfig{}, action);
+      }
+      info = StepInfo{};
+      SearchResult found;
+      if (env.begin_step(action, query, info)) found = index.search(query);
+      env.start_step(found, info);
+      stepping = true;
     }
-    if (arrived) {
-      arrival_action(m, env.goal(), ArrivalRule{}, action);
-    } else if (policy) {
-      env.observe(obs.data());
-      policy->run(obs.data(), 1, action);
-    } else {
-      baseline_action(m, env.goal(), BaselineConfig{}, action);
+    const bool over = env.play_frame(info);
+    if (frame >= click_frame) {
+      meter.add(m);
+      tracker.add_frame(m.root_position());
     }
-    if (sanitize_action(db, action, clean)) m.search_and_transition(clean);
-    m.advance(step);
+    // The env's success test, at the step's end: from then on the arrival rule plays.
+    if (over) {
+      stepping = false;
+      const bool was = target.reached();
+      target.update(env);
+      if (!was && target.reached() && frame >= click_frame) tracker.mark_success();
+    }
+    if (frame < click_frame) continue;
+    const double t = (frame + 1) / db.fps;
+    if (a.trace && (frame + 1) % 6 == 0) {
+      const auto& p = m.world_positions();
+      const Vec3 g = env.goal() - m.root_position();
+      std::printf("%6.2f  frame %6d %-22s  root %6.2f %6.2f  yaw %7.1f  speed %5.2f  hips %.2f  ankles %.2f %.2f  to target %5.2f%s\n",
+                  t, m.frame(), db.clip_names[db.clip_of(m.frame())].c_str(), p[0].x(), p[0].z(),
+                  m.root_yaw() * 57.2958f, db.root_velocities[m.frame()].norm(), p[J].y(),
+                  p[db.roles.left_foot].y(), p[db.roles.right_foot].y(), std::hypot(g.x(), g.z()),
+                  target.reached() ? "  (reached)" : target.stopping() ? "  (braking)" : "");
+    }
   }
   const MotionQuality q = meter.report();
   std::vector<ArrivalRun> runs{tracker.run()};
   const ArrivalSummary s = summarize_arrivals(runs);
   std::printf("%s", format_quality_table({{policy ? "policy" : "baseline", &q, &s}}).c_str());
   const ArrivalRun& r = tracker.run();
-  std::printf("  click: success %s at %.2f s, settled %s (%.2f s after), final distance %.2f m\n",
-              r.success ? "yes" : "no", r.time_to_target, r.settled ? "yes" : "no", r.settle_seconds, r.final_distance);
+  std::printf("  click: success %s at %.2f s, settled %s (%.2f s after), final distance %.2f m, final speed %.2f m/s\n",
+              r.success ? "yes" : "no", r.time_to_target, r.settled ? "yes" : "no", r.settle_seconds, r.final_distance,
+              r.final_speed);
   if (!a.json.empty())
     std::ofstream(a.json) << "{\"quality\":" << motion_quality_json(q) << ",\"arrival\":" << arrival_run_json(r) << "}\n";
 }
@@ -126,6 +146,12 @@ mmrl::cli::Registrar reg("click", [](CLI::App& app) {
   cmd->add_option("--angle", a->angle, "degrees from its facing, positive to its left")->capture_default_str();
   cmd->add_option("--seconds", a->seconds, "seconds played after the click")->capture_default_str();
   cmd->add_flag("!--no-arrival", a->arrival, "keep the controller acting inside the success radius");
+  cmd->add_option("--present", a->present, "metres: the farthest goal the policy observes (0: as it is; default: the page's)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  cmd->add_option("--brake", a->brake, "seconds: a stop starts once the target is nearer than speed * this / 2 (default: the page's)")
+      ->check(CLI::Range(0.0f, 10.0f));
+  cmd->add_option("--reach", a->reach, "metres: farthest the arrival query's positions reach (default: the page's)")
+      ->check(CLI::Range(0.1f, 10.0f));
   cmd->add_flag("!--no-trace", a->trace, "do not print the frames");
   cmd->add_option("--json", a->json, "write the click's quality figures as JSON here");
   cmd->callback([a] { run_click(*a); });

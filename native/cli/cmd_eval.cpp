@@ -14,11 +14,13 @@
 #include "native/eval/eval_report.h"
 #include "native/eval/noisy_controller.h"
 #include "native/eval/planner_controller.h"
+#include "native/eval/presented_controller.h"
 #include "native/eval/search_controller.h"
 #include "native/tasks/run_database.h"
 #include "native/tasks/task_env.h"
 #include "native/eval/quality_eval.h"
 #include "native/eval/full_pose_env.h"
+#include "shared/env/click_target.h"
 #include "shared/env/curriculum.h"
 #include "shared/io/atomic_file.h"
 #include "shared/quality/captured_reference.h"
@@ -38,6 +40,7 @@ struct EvalArgs {
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
   bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
+  float present = -1.0f;    // plane policy: farthest goal observed (< 0: the page's, plane_click_rule)
 };
 
 void run_eval(const EvalArgs& a) {
@@ -63,6 +66,10 @@ void run_eval(const EvalArgs& a) {
     policy->check_compatible(env, batch->observation_layout_json(), db.id);
     controller = eval::onnx_controller(*policy);
     label = a.policy;
+    if (env == "plane") {  // the page's presentation of far goals (a no-op on goals the task trains on)
+      const float present = a.present >= 0.0f ? a.present : plane_click_rule(PlaneEnvConfig{}).present_distance;
+      controller = eval::with_goal_presentation(std::move(controller), present);
+    }
   } else {
     controller = a.controller == "planner" ? eval::planner_controller(a.planner) : eval::baseline_controller();
     label = a.controller;
@@ -138,6 +145,8 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
       ->group("Experiment tools");
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
+  cmd->add_option("--present", a->present, "plane policy: metres, the farthest goal it observes (0: as it is; default: the page's)")
+      ->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();

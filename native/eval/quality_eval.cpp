@@ -47,10 +47,15 @@ QualityEvalResult evaluate_quality(const tasks::EnvMaker& make, const eval::Cont
   }
   const int d = envs[0]->observation_size(), A = Env::action_size();
   std::vector<Vec3> goals(n);
+  std::vector<ClickTarget> clicks(n, ClickTarget(o.click));
+  std::vector<GoalTask*> tasks(n);
   for (int i = 0; i < n; ++i) {
     std::mt19937_64 rng(o.seed + static_cast<uint64_t>(i));
     envs[i]->reset(rng);
     if (!envs[i]->target(goals[i])) throw std::invalid_argument("evaluate_quality: env '" + envs[i]->name() + "' has no target");
+    tasks[i] = dynamic_cast<GoalTask*>(envs[i].get());
+    if (!tasks[i]) throw std::invalid_argument("evaluate_quality: env '" + envs[i]->name() + "' is no goal task");
+    clicks[i].update(*tasks[i]);
     Matcher& m = envs[i]->matcher();
     meters[i].add(m);
     trackers[i].begin(goals[i], m.root_position());
@@ -74,8 +79,9 @@ QualityEvalResult evaluate_quality(const tasks::EnvMaker& make, const eval::Cont
     for (int i = 0; i < n; ++i) {
       if (phase[i] == Phase::kFinished) continue;
       float* a = &actions[static_cast<size_t>(i) * A];
-      if (phase[i] == Phase::kArrived) arrival_action(envs[i]->matcher(), goals[i], o.arrival, a);
+      if (clicks[i].stopping()) clicks[i].arrival_query(*tasks[i], a);
       const StepInfo info = envs[i]->step(a);
+      clicks[i].update(*tasks[i]);
       if (phase[i] == Phase::kRunning && info.success) {
         trackers[i].mark_success();
         phase[i] = Phase::kArrived;

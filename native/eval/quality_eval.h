@@ -1,15 +1,16 @@
 #pragma once
 // Fixed evaluation episodes measured for motion quality: every env plays with its full pose, each
-// played frame goes through a QualityMeter and an ArrivalTracker, and once an episode reaches its
-// target it goes on for `after_success` seconds under the arrival rule (shared/env/arrival.h), as
-// the page plays it, so overshoot and coming to rest are measured. Episode i is reset with
+// played frame goes through a QualityMeter and an ArrivalTracker, and the page's click rules
+// (shared/env/click_target.h) play: the stop starts at the target or, braking, before it; once an
+// episode reaches its target it goes on for `after_success` seconds, as the page plays it, so
+// overshoot and coming to rest are measured. Episode i is reset with
 // mt19937_64(seed + i): the same episodes as eval::evaluate (VecEnv seeds env i with seed + i), so
 // success and time to target agree with it.
 #include <vector>
 
 #include "native/eval/evaluate.h"
 #include "native/tasks/task_env.h"
-#include "shared/env/arrival.h"
+#include "shared/env/click_target.h"
 #include "shared/quality/arrival_tracker.h"
 #include "shared/quality/motion_quality.h"
 
@@ -19,7 +20,7 @@ struct QualityEvalOptions {
   int episodes = 100;
   uint64_t seed = 1000003;
   float after_success = 3.0f;  // s played under the arrival rule after success
-  ArrivalRule arrival;
+  ClickTargetRule click = plane_click_rule(PlaneEnvConfig{});  // its present_distance is not used here
   ArrivalConfig arrival_config;
   QualityThresholds thresholds;
 };

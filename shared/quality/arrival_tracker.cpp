@@ -38,6 +38,7 @@ void ArrivalTracker::add_frame(const Vec3& root_position) {
   const Vec3 to_goal = goal_ - p;
   const float d = to_goal.norm();
   run_.final_distance = d;
+  run_.final_speed = speed;
   if (!run_.near && d < config_.near_radius) {
     run_.near = true;
     approach_ = d > 1e-6f ? Vec3(to_goal / d) : Vec3::Zero();

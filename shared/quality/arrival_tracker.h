@@ -24,6 +24,7 @@ struct ArrivalRun {
   bool settled = false;       // at rest within settle_window of success (and stayed so for settle_hold)
   double settle_seconds = -1; // s after success when it came to rest (-1: never)
   double final_distance = 0;  // m, at the last frame played
+  double final_speed = 0;     // m/s, ground speed of the root at the last frame played
   double speed_after_settle = 0;  // m/s, fastest after it settled (0: stood still)
   double seconds = 0;         // s played in the run
 };

@@ -78,6 +78,7 @@ std::string arrival_run_json(const ArrivalRun& r) {
   s += field("settled", r.settled ? "true" : "false");
   s += field("settle_seconds", number(r.settle_seconds));
   s += field("final_distance", number(r.final_distance));
+  s += field("final_speed", number(r.final_speed));
   s += field("speed_after_settle", number(r.speed_after_settle));
   s += field("seconds", number(r.seconds));
   return s + "}";
