@@ -76,6 +76,31 @@ val baseline_action(const CharacterHandle& h) {
   });
 }
 
+bool arrived(const CharacterHandle& h) { return guard([&] { return get(h).arrived(); }); }
+bool stopping(const CharacterHandle& h) { return guard([&] { return get(h).stopping(); }); }
+val arrival_action(const CharacterHandle& h) {
+  return guard([&] {
+    float a[ActionLayout::kSize];
+    get(h).arrival_action(a);
+    return float32_copy(a, ActionLayout::kSize);
+  });
+}
+// {present, radius, brakeSeconds}: the click rules (metres, seconds).
+val click_rule(const CharacterHandle& h) {
+  return guard([&] {
+    const ClickTargetRule& r = get(h).click_rule();
+    val out = val::object();
+    out.set("present", r.present_distance);
+    out.set("radius", r.arrival.radius);
+    out.set("brakeSeconds", r.brake_seconds);
+    return out;
+  });
+}
+// {quality, arrival} of the run towards the target now (Character::quality_json), as an object.
+val quality(const CharacterHandle& h) {
+  return guard([&] { return val::global("JSON").call<val>("parse", get(h).quality_json()); });
+}
+
 val steering_action(const CharacterHandle& h, float vx, float vz, float fx, float fz) {
   return guard([&] {
     float a[ActionLayout::kSize];
@@ -229,6 +254,11 @@ EMSCRIPTEN_BINDINGS(mmrl_character) {
       .function("searchProposals", &search_proposals)
       .function("baselineAction", &baseline_action)
       .function("steeringAction", &steering_action)
+      .function("arrived", &arrived)
+      .function("stopping", &stopping)
+      .function("arrivalAction", &arrival_action)
+      .function("clickRule", &click_rule)
+      .function("quality", &quality)
       .function("skin", &skin)
       .function("setFootLock", &set_foot_lock)
       .function("footLock", &foot_lock)

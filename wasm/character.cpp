@@ -9,15 +9,17 @@
 #include "shared/env/action_codec.h"
 #include "shared/env/steering.h"
 #include "shared/pose/skinning.h"
+#include "shared/quality/quality_format.h"
 
 namespace mmrl {
 
 Character::Character(std::shared_ptr<const Database> db, std::shared_ptr<const SearchIndex> index,
                      const std::string& mode, uint64_t seed)
-    : db_(std::move(db)), index_(std::move(index)), mode_(mode), display_(*db_) {
+    : db_(std::move(db)), index_(std::move(index)), mode_(mode), display_(*db_), meter_(*db_), tracker_(db_->fps) {
   if (mode == "plane") {
     PlaneEnvConfig config;
     config.matcher.full_pose = true;  // the page shows the pose; the trainer uses the fast path
+    click_ = ClickTarget(plane_click_rule(config));
     auto env = std::make_unique<PlaneEnv>(*db_, *index_, config);
     plane_ = env.get();
     env_ = std::move(env);
@@ -45,6 +47,17 @@ void Character::reset(uint64_t seed) {
   has_query_ = false;
   display_.reset();
   display_.update(matcher(), 0.0f);
+  start_run();
+}
+
+// A new target (or episode): the click rules act again, the meter and tracker start over.
+void Character::start_run() {
+  click_.retarget();
+  if (plane_) click_.update(*plane_);
+  meter_.clear();
+  meter_.add(matcher());
+  tracker_.begin(goal(), matcher().root_position());
+  if (arrived()) tracker_.mark_success();
 }
 
 void Character::set_goal(float x, float z) {
@@ -52,11 +65,24 @@ void Character::set_goal(float x, float z) {
   const Vec3 goal(x, 0.0f, z);
   if (plane_) plane_->set_goal(goal);
   if (obstacle_) obstacle_->set_goal(goal);
+  start_run();
 }
 
 const std::vector<float>& Character::observe() {
-  env_->observe(obs_.data());
+  if (plane_)
+    click_.observe(*plane_, obs_.data());
+  else
+    env_->observe(obs_.data());
   return obs_;
+}
+
+void Character::arrival_action(float* out12) const {
+  if (!plane_) throw std::invalid_argument("arrivalAction: only the plane task stops at its target");
+  click_.arrival_query(*plane_, out12);
+}
+
+std::string Character::quality_json() const {
+  return "{\"quality\":" + motion_quality_json(meter_.report()) + ",\"arrival\":" + arrival_run_json(tracker_.run()) + "}";
 }
 
 Character::ActResult Character::act(const float* action12) {
@@ -83,10 +109,21 @@ bool Character::play_frame() {
   if (!stepping_) throw std::logic_error("playFrame: no step is playing (act first)");
   const bool over = env_->play_frame(step_);
   display_.update(matcher(), frame_seconds());
+  // A run is measured for its first kQualitySeconds (a page left alone must not grow without bound).
+  if (tracker_.run().seconds < kQualitySeconds) {
+    meter_.add(matcher());
+    tracker_.add_frame(matcher().root_position());
+  }
   if (!over) return false;
   stepping_ = false;
   last_ = step_;
   ++steps_;
+  // The env's success test, at the step's end: from now on the arrival query plays.
+  if (plane_) {
+    const bool was = click_.reached();
+    click_.update(*plane_);
+    if (!was && click_.reached()) tracker_.mark_success();
+  }
   return true;
 }
 

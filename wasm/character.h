@@ -2,7 +2,10 @@
 // What the page animates: a task env (plane or obstacles) with a full-pose matcher, stepped with
 // the env's own step: act() is begin_step + the search + start_step, play_frame() plays one
 // database frame of that step (the env's play_frame), so frames, events and outcome are the ones
-// training and evaluation see. The env's observe() gives the policy its input.
+// training and evaluation see. In the plane task a person's clicks follow the page's click rules
+// (shared/env/click_target.h): observe() gives the policy the goal as training presents it, and on
+// arrival the character plays the arrival query until the next target (arrived(), arrival_action()).
+// Every played frame goes through the motion-quality meter, per target (quality_json()).
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -11,10 +14,13 @@
 
 #include "shared/db/features.h"
 #include "shared/env/baseline.h"
+#include "shared/env/click_target.h"
 #include "shared/env/obstacle_env.h"
 #include "shared/env/plane_env.h"
 #include "shared/env/proposal_search.h"
 #include "shared/pose/display_pose.h"
+#include "shared/quality/arrival_tracker.h"
+#include "shared/quality/motion_quality.h"
 #include "shared/search/candidates.h"
 
 namespace mmrl {
@@ -31,9 +37,23 @@ class Character {
             uint64_t seed);
 
   void reset(uint64_t seed);  // a new episode of the env, drawn from `seed`
-  void set_goal(float x, float z);
+  void set_goal(float x, float z);  // a new target: a new run of the quality meter and arrival tracker
   const ObservationLayout& observation_layout() const { return env_->observation_layout(); }
+  // The policy's input: the env's observation, in the plane task with a far goal presented as
+  // training presents goals (ClickTarget::observe).
   const std::vector<float>& observe();
+  // Plane task: the target was within the success radius when a step ended (until the next
+  // target); stopping: the arrival query plays, from then or from a braking run before it (both
+  // false in the obstacle task, whose episodes end at the target).
+  bool arrived() const { return plane_ && click_.reached(); }
+  bool stopping() const { return plane_ && click_.stopping(); }
+  // The arrival query (shared/env/arrival.h) for the goal now. Throws in the obstacle task.
+  void arrival_action(float* out12) const;
+  const ClickTargetRule& click_rule() const { return click_.rule(); }
+  // {"quality": motion quality of the frames played since the last target or reset (its first
+  //  kQualitySeconds), "arrival": the run towards that target} (shared/quality/quality_format.h).
+  static constexpr double kQualitySeconds = 120.0;
+  std::string quality_json() const;
 
   // Starts an RL step with this action. Throws while a step is still playing.
   ActResult act(const float* action12);
@@ -78,6 +98,8 @@ class Character {
   const std::string& mode() const { return mode_; }
 
  private:
+  void start_run();
+
   std::shared_ptr<const Database> db_;
   std::shared_ptr<const SearchIndex> index_;
   std::string mode_;
@@ -93,6 +115,9 @@ class Character {
   BaselineConfig baseline_;
   DisplayPose display_;
   std::vector<float> skin_;
+  ClickTarget click_;
+  QualityMeter meter_;
+  ArrivalTracker tracker_;
   float last_query_[feature::kDims] = {};
   bool has_query_ = false;
 };

@@ -418,7 +418,7 @@ function draw(dt) {
       ['policy', world.controller === 'steer' ? 'you steer' : world.policy() ? `${world.policyMs.toFixed(2)} ms` : 'baseline'],
       ...(world.searching() ? [['look-ahead', `${world.searchStats.ms.toFixed(1)} ms, sample ${(100 * world.searchStats.sampled / Math.max(1, world.searchStats.steps)).toFixed(0)}%`]] : []),
       ['speed', `${a0.ch.speed().toFixed(2)} m/s`],
-      ['to target', `${a0.ch.goalDistance().toFixed(2)} m`],
+      ['to target', `${a0.ch.goalDistance().toFixed(2)} m${world.mode === 'plane' && a0.ch.arrived() ? ', arrived' : ''}`],
       ['foot skate', `${skate.played.toFixed(2)} → ${skate.shown.toFixed(2)} cm/f`],
       ['sim time', `${world.simTime.toFixed(1)} s`],
     ]);
@@ -454,6 +454,9 @@ Object.assign(hook, {
   simTime: () => world.simTime,
   frameCount: () => world.frameCount,
   joints: () => Array.from(world.agents[0].ch.positions()),
+  shownJoints: () => Array.from(world.agents[0].ch.shownPositions()),  // the pose drawn (foot lock applied)
+  jointParents: () => Array.from(world.db.jointParents()),
+  jointNames: () => Array.from(world.db.jointNames()),
   // Every character's joints (single modes) or every member's skinning matrices (crowd): all finite.
   allJoints: () => (world.crowd ? Array.from(world.crowd.skin()) : Array.from(world.agents[0].ch.positions())),
   vertices: () => geometry.attributes.position.count,
@@ -471,6 +474,11 @@ Object.assign(hook, {
   setAvoidance: (on) => { world.setAvoidance(on); refreshPanel(); },
   setInspector: (on) => { settings.inspector = on; refreshPanel(); },
   footSkate: () => world.agents[0].ch.footSkate(),
+  // The motion quality and arrival of the run towards the target now (wasm Character.quality).
+  quality: () => world.agents[0].ch.quality(),
+  arrived: () => world.agents[0].ch.arrived(),
+  speed: () => world.agents[0].ch.speed(),
+  rootYaw: () => world.agents[0].ch.rootYaw(),
   clearFootSkate: () => world.agents[0].ch.clearFootSkate(),
   stepFrame: () => stepOnce('frame'),
   stepRl: () => stepOnce('rl'),
@@ -492,6 +500,7 @@ Object.assign(hook, {
   },
   // The crowd at another size (the benchmark): views grow to fit.
   setCrowdSize: async (n) => { world.crowdSize = n; await applyMode('crowd'); },
+  simulateFrames: (n) => exclusive(async () => { for (let i = 0; i < n; i++) await world.stepFrame(); }),  // exactly n database frames
   simulate: async (seconds, chunk = 1 / 30) => { for (let t = 0; t < seconds - 1e-9; t += chunk) await simulate(Math.min(chunk, seconds - t)); },
   groundToScreen: (x, z) => view.toScreen(x, 0, z),
   camera: () => ({ azimuth: view.azimuth(), distance: view.distance(), target: view.controls.target.toArray(), position: view.camera.position.toArray() }),

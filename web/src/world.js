@@ -2,7 +2,9 @@
 // their trajectory queries (RL policy, baseline, or the person's own steering), and the time stepping.
 // Time advances one database frame at a time through the env's own step (Character.act, then
 // Character.playFrame until the step is over), so the page plays exactly what training and
-// evaluation play; the policy runs whenever a step ends. The crowd is one wasm Crowd
+// evaluation play; the policy runs whenever a step ends. In plane mode a click follows the click rules
+// of the wasm Character (shared/env/click_target.h): the policy observes a far target as training
+// presents goals, and at the target the character comes to rest on either controller until the next click. The crowd is one wasm Crowd
 // (shared/crowd/crowd.h): members are obstacle tasks that sense each other, one call per frame.
 
 const xyz = (p) => (p && p.length !== undefined ? [p[0], p[1], p[2]] : [p.x, p.y, p.z]);
@@ -168,7 +170,11 @@ export class World {
 
   async _rlStep(a) {
     const policy = this.policy();
-    if (policy) {
+    if (this.mode === 'plane' && this.controller !== 'steer' && a.ch.stopping()) {
+      // At the target, or braking before it (shared/env/click_target.h): the arrival query on either
+      // controller, until the next click.
+      a.action = Float32Array.from(a.ch.arrivalAction());
+    } else if (policy) {
       const obs = a.ch.observe().subarray(0, policy.obsSize);
       a.action = Float32Array.from(await policy.run(Float32Array.from(obs), 1));
       this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
