@@ -78,6 +78,7 @@ val baseline_action(const CharacterHandle& h) {
 
 bool arrived(const CharacterHandle& h) { return guard([&] { return get(h).arrived(); }); }
 bool stopping(const CharacterHandle& h) { return guard([&] { return get(h).stopping(); }); }
+void set_policy_controller(const CharacterHandle& h, bool policy) { guard([&] { get(h).set_policy_controller(policy); }); }
 val arrival_action(const CharacterHandle& h) {
   return guard([&] {
     float a[ActionLayout::kSize];
@@ -256,6 +257,7 @@ EMSCRIPTEN_BINDINGS(mmrl_character) {
       .function("steeringAction", &steering_action)
       .function("arrived", &arrived)
       .function("stopping", &stopping)
+      .function("setPolicyController", &set_policy_controller)
       .function("arrivalAction", &arrival_action)
       .function("clickRule", &click_rule)
       .function("quality", &quality)

@@ -76,6 +76,10 @@ const std::vector<float>& Character::observe() {
   return obs_;
 }
 
+void Character::set_policy_controller(bool policy) {
+  if (plane_) click_.set_brake_seconds(plane_click_rule(plane_->config(), policy).brake_seconds);
+}
+
 void Character::arrival_action(float* out12) const {
   if (!plane_) throw std::invalid_argument("arrivalAction: only the plane task stops at its target");
   click_.arrival_query(*plane_, out12);

@@ -50,6 +50,8 @@ class Character {
   // The arrival query (shared/env/arrival.h) for the goal now. Throws in the obstacle task.
   void arrival_action(float* out12) const;
   const ClickTargetRule& click_rule() const { return click_.rule(); }
+  // Plane task: which controller plays (plane_click_rule: only a policy brakes early). Default: a policy.
+  void set_policy_controller(bool policy);
   // {"quality": motion quality of the frames played since the last target or reset (its first
   //  kQualitySeconds), "arrival": the run towards that target} (shared/quality/quality_format.h).
   static constexpr double kQualitySeconds = 120.0;

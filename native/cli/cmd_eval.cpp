@@ -41,6 +41,7 @@ struct EvalArgs {
   uint64_t seed = 1000003;  // the trainer's default eval_seed
   bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
   float present = -1.0f;    // plane policy: farthest goal observed (< 0: the page's, plane_click_rule)
+  float brake = -1.0f, brake_min_speed = -1.0f;  // quality episodes' braking (< 0: the page's)
 };
 
 void run_eval(const EvalArgs& a) {
@@ -100,6 +101,9 @@ void run_eval(const EvalArgs& a) {
     eval::QualityEvalOptions qo;
     qo.episodes = a.episodes;
     qo.seed = a.seed;
+    qo.click = plane_click_rule(PlaneEnvConfig{}, policy != nullptr);
+    if (a.brake >= 0.0f) qo.click.brake_seconds = a.brake;
+    if (a.brake_min_speed >= 0.0f) qo.click.brake_min_speed = a.brake_min_speed;
     const eval::QualityEvalResult q =
         eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
     const MotionQuality data = captured_quality(db).report();
@@ -147,6 +151,10 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   cmd->add_option("--present", a->present, "plane policy: metres, the farthest goal it observes (0: as it is; default: the page's)")
       ->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
+  cmd->add_option("--brake", a->brake, "plane quality: seconds, a run's stop starts once the target is nearer than speed * this / 2 (default: the page's)")
+      ->check(mmrl::cli::in_range<float>(0.0f, 10.0f))->group("Experiment tools");
+  cmd->add_option("--brake-min-speed", a->brake_min_speed, "plane quality: m/s, only faster runs brake early (default: the page's)")
+      ->check(mmrl::cli::in_range<float>(0.0f, 20.0f))->group("Experiment tools");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();

@@ -40,12 +40,17 @@ void present_goal(const ObservationLayout& layout, float distance, float* obs) {
 
 float training_goal_reach(float goal_area) { return 0.5f * goal_area * std::sqrt(2.0f); }
 
-ClickTargetRule plane_click_rule(const PlaneEnvConfig& config) {
+ClickTargetRule plane_click_rule(const PlaneEnvConfig& config, bool policy) {
   ClickTargetRule r;
   r.arrival.radius = config.success_radius;
   r.present_distance = training_goal_reach(config.goal_area);
-  r.brake_seconds = 1.0f;  // measured: 6-30 m clicks end 0.0-0.17 m from the target (docs/RESULTS.md)
+  r.brake_seconds = policy ? 1.0f : 0.0f;  // measured on 6-30 m clicks (docs/POLICIES.md, "Clicks")
   return r;
+}
+
+void ClickTarget::set_brake_seconds(float seconds) {
+  if (!(seconds >= 0.0f) || !std::isfinite(seconds)) throw std::invalid_argument("ClickTarget: brake_seconds must be finite and >= 0");
+  rule_.brake_seconds = seconds;
 }
 
 ClickTarget::ClickTarget(ClickTargetRule rule) : rule_(rule) {
@@ -62,7 +67,7 @@ void ClickTarget::update(const GoalTask& env) {
   const float speed = m.database().root_velocities[m.frame()].norm();
   if (!reached_ && d < rule_.arrival.radius) reached_ = stopping_ = true;
   if (reached_) return;
-  if (!stopping_ && d < 0.5f * rule_.brake_seconds * speed) stopping_ = true;
+  if (!stopping_ && speed > rule_.brake_min_speed && d < 0.5f * rule_.brake_seconds * speed) stopping_ = true;
   else if (stopping_ && speed < rule_.rest_speed) stopping_ = false;  // stopped short: walk on
 }
 

@@ -22,6 +22,7 @@ struct ClickTargetRule {
   // s: the stop starts once the target is nearer than speed * brake_seconds / 2 (the distance a
   // steady deceleration to rest in brake_seconds covers); 0: only at the radius.
   float brake_seconds = 0.0f;
+  float brake_min_speed = 2.0f;  // m/s: only a run brakes early (a walk's stop fits the radius)
   float rest_speed = 0.2f;  // m/s: a stop slower than this outside the radius has ended short
   float arrival_reach_max = 0.6f;  // m: the arrival query's positions reach at most this far
 };
@@ -34,13 +35,16 @@ float training_goal_reach(float goal_area);
 void present_goal(const ObservationLayout& layout, float distance, float* obs);
 
 // The page's rule for the plane task (the page, `mmrl click`, `mmrl eval`): the goal presented at
-// most as far as training goals lie, arrival at the task's success radius.
-ClickTargetRule plane_click_rule(const PlaneEnvConfig& config);
+// most as far as training goals lie, arrival at the task's success radius; a policy brakes early, the
+// baseline does not (its springs already slow its query down into the target; a policy was never
+// asked to stop: its episodes end at the radius).
+ClickTargetRule plane_click_rule(const PlaneEnvConfig& config, bool policy = true);
 
 class ClickTarget {
  public:
   explicit ClickTarget(ClickTargetRule rule = {});
   const ClickTargetRule& rule() const { return rule_; }
+  void set_brake_seconds(float seconds);  // the controller changed (plane_click_rule)
 
   void retarget() { reached_ = stopping_ = false; }  // a new target: the controller acts again
   // When a step ends (and when a target is set): reached once the env's goal is within the radius

@@ -72,11 +72,11 @@ TEST_CASE("click target: reaching the radius latches until the next target, a ru
   CHECK_FALSE(target.reached());
   CHECK_FALSE(target.stopping());
 
-  // Braking: a running start; a stop of 1 s from `speed` covers speed / 2 metres.
+  // Braking: a running start (faster than brake_min_speed); a stop of 1 s covers speed / 2 metres.
   for (uint64_t seed = 1;; ++seed) {
     std::mt19937_64 r(seed);
     env.reset(r);
-    if (env_database().root_velocities[env.matcher().frame()].norm() > 1.6f) break;
+    if (env_database().root_velocities[env.matcher().frame()].norm() > 2.3f) break;
   }
   const float speed = env_database().root_velocities[env.matcher().frame()].norm();
   const Vec3 ahead = env.matcher().root_position() + env.matcher().root_rotation() * Vec3(0.0f, 0.0f, 1.0f);

@@ -170,6 +170,7 @@ export class World {
 
   async _rlStep(a) {
     const policy = this.policy();
+    a.ch.setPolicyController(!!policy);  // only a policy brakes early into its stop (plane_click_rule)
     if (this.mode === 'plane' && this.controller !== 'steer' && a.ch.stopping()) {
       // At the target, or braking before it (shared/env/click_target.h): the arrival query on either
       // controller, until the next click.
