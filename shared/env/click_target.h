@@ -7,7 +7,7 @@
 //   target itself is that close. The controller's trajectory is its own; only what it sees changes.
 // - Arrival: once within the success radius when a step ends (the env's own success test), the
 //   target is reached and the character plays the arrival query (shared/env/arrival.h) instead of
-//   the controller's until the next target, on any controller that walks to targets. A character
+//   the controller's until the next target, on any controller that walks to targets. A policy
 //   running in starts that stop sooner (`brake_seconds`): the data's stops from a run cover about a
 //   metre, more than the radius. A stop that ends short of the radius hands back to the controller.
 #include "shared/env/arrival.h"
