@@ -178,3 +178,35 @@ test('a step is played to its end before the next action', () => {
   assert.equal(ch.lastStep().steps, 1);
   ch.delete();
 });
+
+test('plane click rules: a far goal is observed at the training distance, arrival stops the baseline at the goal', () => {
+  const ch = new M.Character(db, index, 'plane', 9);
+  const rule = ch.clickRule();
+  assert.ok(Math.abs(rule.present - 2.5 * Math.SQRT2) < 1e-5, JSON.stringify(rule));
+  const layout = JSON.parse(ch.observationLayout());
+  const goal = layout.slices.find((s) => s.name === 'goal');
+  const scale = layout.params.goal_obs_scale;
+  const r = ch.rootPosition();
+  ch.setGoal(r[0] + 18, r[2] + 24);  // 30 m away
+  const o = ch.observe();
+  const seen = Math.hypot(o[goal.begin], o[goal.begin + 1]) / scale;
+  assert.ok(Math.abs(seen - rule.present) < 1e-4, `observed ${seen} m`);
+  assert.equal(ch.arrived(), false);
+  ch.setGoal(r[0] + 1.5, r[2] + 2);
+  let steps = 0;
+  while (!ch.arrived() && steps < 100) { step(ch, ch.baselineAction()); ++steps; }
+  assert.ok(ch.arrived() && ch.stopping(), `arrived after ${steps} steps`);
+  for (let i = 0; i < 15; i++) step(ch, ch.arrivalAction());  // 3 s at the target
+  const { quality, arrival } = ch.quality();
+  assert.equal(arrival.success, true);
+  assert.equal(arrival.settled, true, JSON.stringify(arrival));
+  assert.ok(arrival.final_distance < 0.5 && arrival.final_speed < 0.2, JSON.stringify(arrival));
+  assert.equal(quality.frozen_frames, 0);
+  assert.ok(quality.frames > 15 * 12, `${quality.frames} frames measured`);
+  ch.setGoal(r[0] + 5, r[2]);
+  assert.equal(ch.arrived(), false, 'a new target: the controller acts again');
+  const obstacles = new M.Character(db, index, 'obstacles', 1);
+  assert.throws(() => obstacles.arrivalAction(), /only the plane task/);
+  obstacles.delete();
+  ch.delete();
+});
