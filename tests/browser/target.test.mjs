@@ -25,6 +25,10 @@ for (const controller of ['baseline', 'rl']) {
     const root = await page.evaluate(() => window.__mmrl.rootPosition());
     const goal = [root[0] + 1.5, root[2] + 3.0];
     await clickGround(page, ...goal);
+    // The target the click set (the picked ground point, a few cm from `goal`): the character stops at it.
+    await page.waitForFunction((g) => Math.hypot(window.__mmrl.goal()[0] - g[0], window.__mmrl.goal()[2] - g[1]) < 0.5, goal, { timeout: 10000 });
+    const set = await page.evaluate(() => window.__mmrl.goal());
+    const target = [set[0], set[2]];
     const start = await page.evaluate(() => window.__mmrl.simTime());
     await page.evaluate(() => window.__mmrl.setPaused(false));
     // The page runs faster than real time (speed=6); poll the simulated state.
@@ -32,7 +36,7 @@ for (const controller of ['baseline', 'rl']) {
     const deadline = Date.now() + 60000;
     while (Date.now() < deadline) {
       const s = await page.evaluate(() => ({ t: window.__mmrl.simTime(), p: window.__mmrl.rootPosition() }));
-      const d = Math.hypot(s.p[0] - goal[0], s.p[2] - goal[1]);
+      const d = Math.hypot(s.p[0] - target[0], s.p[2] - target[1]);
       if (d < 0.5) { reached = s.t - start; break; }
       if (s.t - start > 15) break;
       await page.waitForTimeout(50);

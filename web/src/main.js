@@ -477,6 +477,7 @@ Object.assign(hook, {
   // The motion quality and arrival of the run towards the target now (wasm Character.quality).
   quality: () => world.agents[0].ch.quality(),
   arrived: () => world.agents[0].ch.arrived(),
+  stopping: () => world.agents[0].ch.stopping(),
   speed: () => world.agents[0].ch.speed(),
   rootYaw: () => world.agents[0].ch.rootYaw(),
   clearFootSkate: () => world.agents[0].ch.clearFootSkate(),
