@@ -13,6 +13,7 @@ FootSkateMeter::FootSkateMeter(const Database& db) : db_(&db) {
 
 void FootSkateMeter::clear() {
   has_previous_ = false;
+  last_[0] = last_[1] = -1.0f;
   sum_ = 0;
   samples_ = 0;
 }
@@ -20,6 +21,7 @@ void FootSkateMeter::clear() {
 void FootSkateMeter::add(int frame, const Vec3* P, float dt) {
   for (int s = 0; s < 2; ++s) {
     const Vec3 now[2] = {P[joints_[s][0]], P[joints_[s][1]]};
+    last_[s] = -1.0f;
     if (has_previous_ && dt > 0.0f && db_->contacts[frame][s]) {
       float speed = 1e30f;
       for (int k = 0; k < 2; ++k) {
@@ -28,6 +30,7 @@ void FootSkateMeter::add(int frame, const Vec3* P, float dt) {
       }
       sum_ += speed;
       ++samples_;
+      last_[s] = speed;
     }
     previous_[s][0] = now[0], previous_[s][1] = now[1];
   }

@@ -26,7 +26,8 @@ void append(std::vector<T>& to, const std::vector<T>& from) {
 
 }  // namespace
 
-QualityMeter::QualityMeter(const Database& db, QualityThresholds thresholds) : db_(&db), thresholds_(thresholds) {
+QualityMeter::QualityMeter(const Database& db, QualityThresholds thresholds)
+    : db_(&db), thresholds_(thresholds), skate_meter_(db) {
   if (db.frames <= 0 || db.joints() < 2) throw std::invalid_argument("QualityMeter: the database has no frames or pose");
   if (db.roles.hips < 0 || db.roles.left_foot < 0 || db.roles.right_foot < 0)
     throw std::invalid_argument("QualityMeter: the database has no hips or feet roles");
@@ -57,6 +58,9 @@ void QualityMeter::add(const PlayedFrame& p) {
   Vec3 feet[2][2];
   for (int s = 0; s < 2; ++s)
     for (int k = 0; k < 2; ++k) feet[s][k] = p.joints[roles[s][k] >= 0 ? roles[s][k] : roles[s][0]];
+  skate_meter_.add(p.frame, p.joints, 1.0f / fps);
+  for (int s = 0; s < 2; ++s)
+    if (skate_meter_.last_speed(s) >= 0.0f) skate_[s].push_back(skate_meter_.last_speed(s));
 
   ++frames_;
   const float hip = p.joints[db.roles.hips].y();
@@ -88,11 +92,6 @@ void QualityMeter::add(const PlayedFrame& p) {
           prev_frame_ - p.frame < Matcher::kRewindFrames)
         ++rewinds_;
     }
-    for (int s = 0; s < 2; ++s) {
-      if (!db.contacts[p.frame][s]) continue;
-      const float a = horizontal(feet[s][0] - prev_feet_[s][0]), t = horizontal(feet[s][1] - prev_feet_[s][1]);
-      skate_[s].push_back(std::min(a, t) * fps);
-    }
     prev_velocity_ = velocity;
     has_prev_velocity_ = true;
   }
@@ -101,8 +100,6 @@ void QualityMeter::add(const PlayedFrame& p) {
   std::swap(prev_local_, local_);
   prev_root_ = root;
   prev_yaw_ = yaw;
-  for (int s = 0; s < 2; ++s)
-    for (int k = 0; k < 2; ++k) prev_feet_[s][k] = feet[s][k];
 }
 
 void QualityMeter::merge(const QualityMeter& o) {
@@ -121,6 +118,7 @@ void QualityMeter::merge(const QualityMeter& o) {
 
 void QualityMeter::clear() {
   begin_sequence();
+  skate_meter_.clear();
   frames_ = differenced_ = frozen_ = held_ = transitions_ = rewinds_ = hip_outside_ = 0;
   for (auto* v : {&skate_[0], &skate_[1], &planted_height_, &pose_jump_, &pose_change_, &speed_, &acceleration_,
                   &yaw_rate_, &hip_})

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shared/matcher/matcher.h"
+#include "shared/pose/foot_skate.h"
 #include "shared/quality/distribution.h"
 
 namespace mmrl {
@@ -56,7 +57,7 @@ class QualityMeter {
   explicit QualityMeter(const Database& db, QualityThresholds thresholds = {});
 
   // The next frame has no predecessor (a reset, another clip): nothing is differenced across.
-  void begin_sequence() { has_prev_ = false; has_prev_velocity_ = false; }
+  void begin_sequence() { has_prev_ = false; has_prev_velocity_ = false; skate_meter_.begin_sequence(); }
   void add(const PlayedFrame& frame);
   void add(const Matcher& matcher);  // the matcher's frame and pose (needs MatcherConfig::full_pose)
   void merge(const QualityMeter& other);  // appends another meter's samples (same database)
@@ -74,7 +75,7 @@ class QualityMeter {
   std::vector<Vec3> prev_local_;
   Vec3 prev_root_ = Vec3::Zero(), prev_velocity_ = Vec3::Zero();
   float prev_yaw_ = 0;
-  Vec3 prev_feet_[2][2];  // [side][ankle, toe], world
+  FootSkateMeter skate_meter_;  // foot skate, as the page's foot-lock figures measure it
   std::vector<Vec3> local_;
   // Samples.
   int frames_ = 0, differenced_ = 0, frozen_ = 0, held_ = 0, transitions_ = 0, rewinds_ = 0, hip_outside_ = 0;
