@@ -65,5 +65,6 @@ export default defineConfig({
   publicDir: path.join(webDir, 'public'),
   build: { outDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 1500, assetsInlineLimit: 0 },
   resolve: { conditions: ['onnxruntime-web-use-extern-wasm', ...defaultClientConditions] },
+  worker: { format: 'es' },   // the crowd's module worker (src/crowd_worker.js) imports ES modules
   plugins: [copyRuntimeFiles()],
 });

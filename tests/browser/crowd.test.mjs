@@ -1,6 +1,7 @@
 // The crowd: members sense each other as moving obstacles and the obstacle policy steers them apart
-// (fewer collisions with avoidance than without), the HUD shows the crowd's figures, and the benchmark
-// prints simulation and drawing per frame at 50 / 200 / 500 / 1000 members (figures, not asserted).
+// (fewer collisions with avoidance than without), the HUD shows the crowd's figures, a shared link
+// replays the same crowd (it runs in a Worker), and the benchmark prints, at 50 / 200 / 500 / 1000
+// members, the main thread's ms per frame and the worker's simulation ms per frame (figures, not asserted).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch, openPage, waitReady, screenshot } from './helpers.mjs';
@@ -38,7 +39,31 @@ test('crowd: avoidance with the obstacle policy cuts collisions between members;
   await page.close();
 });
 
-test('crowd benchmark: simulation + drawing per frame at 50 / 200 / 500 / 1000 members (prints)', async (t) => {
+test('crowd: a shared link (seed, clicks) replays the same crowd; pause and step play one frame', async () => {
+  const url = 'mode=crowd&seed=4&clicks=30:2:3';
+  const run = async () => {
+    const { page, problems } = await openPage(env, url);
+    await waitReady(page, 60000);
+    await page.evaluate(() => window.__mmrl.setPaused(true));
+    const f0 = await page.evaluate(() => window.__mmrl.frameCount());
+    await page.evaluate(() => window.__mmrl.stepFrame());
+    assert.equal(await page.evaluate(() => window.__mmrl.frameCount()), f0 + 1, 'a step plays one frame');
+    await page.evaluate(() => window.__mmrl.simulate(2));
+    const r = await page.evaluate(() => ({ roots: window.__mmrl.crowdRoots(), goals: window.__mmrl.crowdGoals(), frame: window.__mmrl.frameCount(), url: location.search }));
+    assert.deepEqual(problems, []);
+    await page.close();
+    return r;
+  };
+  const a = await run(), b = await run();
+  // Member 0's spot is the click itself (the others spiral around it), set at frame 30.
+  assert.ok(Math.hypot(a.goals[0] - 2, a.goals[1] - 3) < 1e-5, `goal ${a.goals.slice(0, 2)}`);
+  assert.match(decodeURIComponent(a.url), /clicks=30:2:3/);
+  assert.match(a.url, /seed=4/);
+  assert.equal(a.frame, b.frame);
+  assert.deepEqual(a.roots, b.roots, 'the same link, the same crowd');
+});
+
+test('crowd benchmark: main thread and worker ms per frame at 50 / 200 / 500 / 1000 members (prints)', async (t) => {
   // A small viewport: software GL spends seconds filling a big one with 1000 people.
   const { page, problems } = await openPage(env, 'mode=crowd', { width: 640, height: 360 });
   await waitReady(page, 60000);
@@ -48,9 +73,10 @@ test('crowd benchmark: simulation + drawing per frame at 50 / 200 / 500 / 1000 m
     await page.evaluate(() => window.__mmrl.simulate(1));  // past the stagger of the first steps
     const r = await page.evaluate((k) => window.__mmrl.benchFrames(k), n >= 500 ? 10 : 30);
     assert.equal(await page.evaluate(() => window.__mmrl.stats().agents), n);
-    rows.push(`${n}: sim ${r.simMs.toFixed(2)} + scene update ${r.updateMs.toFixed(2)} + render call ${r.renderMs.toFixed(2)} = ${(r.simMs + r.updateMs + r.renderMs).toFixed(2)} ms/frame`);
+    rows.push(`${n}: main thread ${r.mainMs.toFixed(2)} ms/frame (scene update ${r.updateMs.toFixed(2)} + render call ${r.renderMs.toFixed(2)} + asking and taking the frame in), ` +
+      `worker ${r.workerMs.toFixed(2)} ms/frame simulated, wall ${r.wallMs.toFixed(2)} ms/frame`);
   }
-  t.diagnostic(`crowd benchmark (30 frames each, 10 at 500 and 1000, 640 x 360, obstacle policy, foot lock on): ${rows.join('; ')}`);
+  t.diagnostic(`crowd benchmark (the worker plays frame k+1 while the main thread draws frame k; 30 frames each, 10 at 500 and 1000, 640 x 360, obstacle policy, foot lock on): ${rows.join('; ')}`);
   assert.ok((await page.evaluate(() => window.__mmrl.allJoints())).every(Number.isFinite));
   assert.deepEqual(problems, []);
   await page.close();

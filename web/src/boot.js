@@ -6,25 +6,54 @@ export const DEFAULT_DATABASE = { seed: 1, minutes: 2, mirror: true };
 
 import { fetchBytes } from './fetch_bytes.js';
 
-// compressed: the build's gzipped mmrl.wasm (manifest.json), used with the default core only.
+// Compiles a gzipped wasm file as it downloads and gunzips (no whole-file copy before compiling).
+async function compileGzipped(url) {
+  const res = await fetch(url);
+  if (!res.ok) throw new Error(`HTTP ${res.status}`);
+  const wasm = new Response(res.body.pipeThrough(new DecompressionStream('gzip')), { headers: { 'Content-Type': 'application/wasm' } });
+  return WebAssembly.compileStreaming(wasm);
+}
+
+// Starts the emscripten module from a compiled WebAssembly.Module (the page's and the crowd worker's).
+export function instantiateWith(createMmrl, wasmModule, options) {
+  let fail;
+  const failed = new Promise((resolve, reject) => { fail = reject; });
+  const instantiateWasm = (imports, receive) => {
+    WebAssembly.instantiate(wasmModule, imports).then((instance) => receive(instance, wasmModule), fail);
+    return {};
+  };
+  return Promise.race([createMmrl({ ...options, instantiateWasm }), failed]);
+}
+
+// compressed: the build's gzipped mmrl.wasm (manifest.json), used with the default core only. The
+// module's script and its wasm download together; the wasm compiles while it arrives. The module keeps
+// mjsUrl and wasmModule: the crowd worker starts the same core from them.
 export async function loadCore(params, base, compressed = null) {
   const url = new URL(params.get('wasm') || 'wasm/mmrl.mjs', base);
+  const useCompressed = compressed && !params.get('wasm');
+  const compiling = useCompressed ? compileGzipped(new URL(compressed, base)) : null;
+  compiling?.catch(() => { /* reported below */ });
   let createMmrl;
   try {
     ({ default: createMmrl } = await import(/* @vite-ignore */ url.href));
   } catch (e) {
     throw new Error(`the WebAssembly core ${url.pathname} could not be loaded (${e.message})`);
   }
-  let wasmBinary;
-  if (compressed && !params.get('wasm')) {
-    try { wasmBinary = await fetchBytes(new URL(compressed, base)); } catch (e) { throw new Error(`the WebAssembly core ${compressed} could not be loaded (${e.message})`); }
+  let wasmModule = null;
+  if (compiling) {
+    try { wasmModule = await compiling; } catch (e) { throw new Error(`the WebAssembly core ${compressed} could not be loaded (${e.message})`); }
   }
+  // locateFile: the .wasm next to the .mjs, wherever the page is served from.
+  const options = { locateFile: (f) => new URL(f, url).href };
+  let M;
   try {
-    // locateFile: the .wasm next to the .mjs, wherever the page is served from.
-    return await createMmrl({ locateFile: (f) => new URL(f, url).href, ...(wasmBinary ? { wasmBinary } : {}) });
+    M = await (wasmModule ? instantiateWith(createMmrl, wasmModule, options) : createMmrl(options));
   } catch (e) {
     throw new Error(`the WebAssembly core failed to start (${String(e.message || e)})`);
   }
+  M.mjsUrl = url.href;
+  M.wasmModule = wasmModule;
+  return M;
 }
 
 export async function loadDatabase(M, url, base) {

@@ -6,7 +6,8 @@ import GUI from 'lil-gui';
 import { createScene } from './scene.js';
 import { MannequinCrowd, buildMannequinGeometry, restPositions } from './mannequin.js';
 import { createTargetMarker, createTrajectoryOverlay, createObstacleView, createCrowdTargets } from './overlays.js';
-import { loadPolicy, configure as prepareRuntime } from './policy.js';
+import { loadPolicy, configure as prepareRuntime, runtimeSettings } from './policy.js';
+import { CrowdWorker } from './crowd_client.js';
 import { World } from './world.js';
 import { createUi } from './ui.js';
 import { loadCore, loadDatabase, synthesizeDefault } from './boot.js';
@@ -27,6 +28,8 @@ const small = () => Math.min(window.innerWidth, window.innerHeight) < 560;
 let M = null, manifest = null, world = null, gui = null, contextLost = false;
 let crowdColors = [];
 let person = null, crowdView = null, ghosts = null, crowdTargets = null, geometry = null;
+let crowdHost = null;  // the data set's crowd worker, started when the crowd is first entered
+const crowdHostFor = () => (crowdHost ??= new CrowdWorker({ mjsUrl: M.mjsUrl, wasmModule: M.wasmModule }, data.db, runtimeSettings()));
 const data = { name: 'default', db: null, index: null, source: '' };
 const clicks = [];  // [frame, x, z]: the targets set in this episode (the URL replays them)
 const timeline = new Timeline(30);
@@ -47,14 +50,16 @@ const hook = { ready: false, errors: ui.errors, timings: {} };
 Object.defineProperty(hook, 'mode', { get: () => world?.mode });
 Object.defineProperty(hook, 'controller', { get: () => world?.controller });
 Object.defineProperty(hook, 'policies', { get: () => ({ plane: !!world?.policies.plane, obstacles: !!world?.policies.obstacles }) });
+Object.defineProperty(hook, 'crowdStats', { get: () => (world?.crowd && !world.crowd.closed ? world.crowd.stats() : undefined) });
 Object.defineProperty(hook, 'database', { get: () => data.db && ({ name: data.name, source: data.source, frames: data.db.frames(), joints: data.db.joints(), id: data.db.id() }) });
 window.__mmrl = hook;
 
 // Simulation and everything that replaces the world or its characters (mode, data set) run one at a time:
 // an advance awaiting the policy never resumes on characters a mode switch has freed.
-let simQueue = Promise.resolve();
+let simQueue = Promise.resolve(), queued = 0;
 function exclusive(fn) {
-  const p = simQueue.catch(() => {}).then(fn);
+  queued++;
+  const p = simQueue.catch(() => {}).then(fn).finally(() => { queued--; });
   simQueue = p.catch(() => {});
   return p;
 }
@@ -117,7 +122,8 @@ async function start() {
   prepareRuntime(base, manifest.compressed?.ort).catch(() => { /* reported by the policy load */ });
   M = await loadCore(params, base, manifest.compressed?.core);
   hook.timings.coreMs = performance.now() - t0;
-  hook.wasmMemoryBytes = () => M.HEAPU8?.buffer.byteLength ?? 0;  // the soak test watches it grow
+  // The soak test watches it grow: the page's core and the crowd worker's.
+  hook.wasmMemoryBytes = () => (M.HEAPU8?.buffer.byteLength ?? 0) + (crowdHost?.memoryBytes ?? 0);
   ui.loading('Building the motion database…');
   await new Promise((r) => setTimeout(r, 0));  // let the message paint
   const t1 = performance.now();
@@ -127,10 +133,12 @@ async function start() {
   hook.timings.databaseMs = performance.now() - t1;
 
   ui.loading('Loading the RL policy…');
+  const t2 = performance.now();
   const policies = { plane: await policyFor('plane'), obstacles: null };
+  hook.timings.policyMs = performance.now() - t2;
   const mode = params.get('mode') || 'plane';
   if (mode !== 'plane') policies.obstacles = await policyFor('obstacles');  // per-mode assets: fetched when needed
-  world = new World(M, data.db, data.index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50) });
+  world = new World(M, data.db, data.index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50), crowdHost: crowdHostFor });
   world.setSearch(params.get('search') !== '0');
   world.onFrame = recordFrame;
   if (params.get('footLock') === '0') world.setFootLock(false);
@@ -166,6 +174,7 @@ function buildViews() {
     if (crowdTargets) view.scene.remove(crowdTargets.mesh);
     crowdTargets = createCrowdTargets(view.scene, world.crowdSize);
   }
+  crowdTargets.setColors(crowdColors);
 }
 
 // The panel shows settings changed from code (test hooks, fallbacks) too.
@@ -188,12 +197,13 @@ function applyMode(mode, initial = false, controller = world.controller) {
 async function applyModeNow(mode, initial = false, controller = world.controller) {
   const before = world.mode;
   if (mode !== 'plane' && !world.policies.obstacles) world.setPolicy('obstacles', await policyFor('obstacles'));
-  try { world.setMode(mode); } catch (e) { if (!initial) ui.error('mode', e); world.setMode('plane'); }
+  try { await world.setMode(mode); } catch (e) { if (!initial) ui.error('mode', e); world.setMode('plane'); }
   if (crowdView.capacity < world.crowdSize) buildViews();  // a bigger crowd (the benchmark)
   const crowd = world.mode === 'crowd';
   person.visible = !crowd; crowdView.visible = crowd; ghosts.setCount(0);
   crowdView.setCount(crowd ? world.count() : 0);
   crowdTargets.setCount(crowd ? world.count() : 0);
+  drawn.crowd = null;
   marker.group.visible = !crowd;
   obstacleView.clear();
   timeline.clear();
@@ -226,9 +236,11 @@ async function switchDatasetNow(name) {
     const next = await loadDataset(name);
     const mode = world.mode, controller = world.controller, footLock = world.footLock;
     world.dispose();
+    crowdHost?.terminate();
+    crowdHost = null;
     Object.assign(data, next);
     const policies = { plane: await policyFor('plane'), obstacles: mode === 'plane' ? null : await policyFor('obstacles') };
-    world = new World(M, data.db, data.index, policies, { seed: world.seed, crowdSize: world.crowdSize });
+    world = new World(M, data.db, data.index, policies, { seed: world.seed, crowdSize: world.crowdSize, crowdHost: crowdHostFor });
     world.setFootLock(footLock);
     world.onFrame = recordFrame;
     buildViews();
@@ -343,12 +355,19 @@ async function tick(now) {
   fpsFrames++;
   if (now - fpsStart >= 1000) { fps = (fpsFrames * 1000) / (now - fpsStart); fpsFrames = 0; fpsStart = now; }
   try {
-    if (!document.hidden && !switching) {
+    // A crowd whose worker has not sent its first frame yet has nothing to draw.
+    if (!document.hidden && !switching && world.crowd?.latest !== null) {
       const drive = steering.poll();  // keys, gamepad stick, touch stick: desired velocity and facing
       if (world.controller === 'steer') world.setSteer(drive.vx, drive.vz, drive.fx, drive.fz);
       if (!settings.paused) {
         const t0 = performance.now();
-        await simulate(dt * settings.speed);
+        if (world.crowd) {
+          // The crowd plays in its worker: ask for the time owed, draw the latest frame that came back.
+          if (world.crowd.host.failure) throw world.crowd.host.failure;
+          if (!queued) world.advanceLive(dt * settings.speed);
+        } else {
+          await simulate(dt * settings.speed);
+        }
         hook.timings.simMs = performance.now() - t0;
       }
       // Paused, nothing changes but the camera: draw a few times a second, or when the user moves it
@@ -369,25 +388,31 @@ async function tick(now) {
 
 const crowdRows = () => {
   const s = world.crowd.stats();
-  hook.crowdStats = s;
   return [
     ['members', String(world.count())],
     ['collisions', `${s.collisionsPerMinute.toFixed(1)} /min`],
     ['to target', s.arrivals ? `${s.timeToTarget.toFixed(1)} s mean` : '—'],
     ['arrivals', String(s.arrivals)],
-    ['sim / member', `${(1000 * (hook.timings.simMs || 0) / world.count()).toFixed(1)} µs`],
+    ['sim / member', `${(1000 * world.crowd.stepMs() / world.count()).toFixed(1)} µs (worker)`],
     ['avoidance', world.avoidance && world.policy() ? 'obstacle policy' : world.policy() ? 'off' : 'baseline (none)'],
   ];
 };
 
+const drawn = { crowd: null, version: -1, goals: -1 };  // the crowd frame and goals on the GPU
+let hudAt = 0;
 function draw(dt) {
   const crowd = world.mode === 'crowd';
   const [x0, z0, x1, z1] = world.bounds();
   view.track(x0, z0, x1, z1, dt, crowd ? { minDistance: 8 } : {});
   if (crowd) {
-    crowdView.setSkins(world.skin());
-    const g = world.crowd.goals(), n = Math.min(world.count(), crowdView.capacity);
-    for (let i = 0; i < n; i++) crowdTargets.set(i, g[2 * i], g[2 * i + 1], crowdColors[i]);
+    // Only what changed since the last draw goes to the GPU: a new frame's matrices, new goals.
+    const c = world.crowd;
+    if (drawn.crowd !== c || drawn.version !== c.version) {
+      const skin = world.skin();
+      c.holding(crowdView.useSkins(skin) ? skin : null);  // the texture keeps it: not given back yet
+    }
+    if (drawn.crowd !== c || drawn.goals !== c.goalsVersion) crowdTargets.setPositions(c.goals(), Math.min(world.count(), crowdView.capacity));
+    Object.assign(drawn, { crowd: c, version: c.version, goals: c.goalsVersion });
     trajectory.group.visible = declined.group.visible = false;
   } else {
     const a0 = world.agents[0];
@@ -406,7 +431,11 @@ function draw(dt) {
   }
   if (flashUntil && world.simTime > flashUntil) { flashUntil = 0; document.body.classList.remove('flash'); }
   obstacleView.flash(flashUntil > 0);
-  if (crowd) {
+  // The crowd's HUD is figures for a person: a few times a second is enough (rewriting it costs the
+  // main thread a crowd frame's budget).
+  const hudDue = !crowd || performance.now() - hudAt > 150;
+  if (hudDue) hudAt = performance.now();
+  if (!hudDue) { /* the HUD keeps its last figures */ } else if (crowd) {
     ui.frame('', false);
     ui.hud([['fps', fps.toFixed(0)], ...crowdRows(), ['sim time', `${world.simTime.toFixed(1)} s`]]);
   } else {
@@ -458,6 +487,8 @@ Object.assign(hook, {
   allJoints: () => (world.crowd ? Array.from(world.crowd.skin()) : Array.from(world.agents[0].ch.positions())),
   vertices: () => geometry.attributes.position.count,
   crowdRoots: () => Array.from(world.crowd.roots()),
+  crowdGoals: () => Array.from(world.crowd.goals()),
+  crowdWorker: () => ({ stepMs: world.crowd.stepMs(), policyMs: world.crowd.policyMs(), receiveMs: world.crowd.receiveMs }),
   goalDistance: () => world.agents[0].ch.goalDistance(),
   goal: () => Array.from(world.agents[0].ch.goal()),
   markerPosition: () => [marker.group.position.x, marker.group.position.z],
@@ -477,8 +508,27 @@ Object.assign(hook, {
   scrub: (s) => scrub(s),
   // The benchmark: n simulated frames, each drawn; mean ms of the simulation, the scene update (JS) and
   // the render call (three.js submitting to WebGL; SwiftShader's own work is on its threads).
+  // The crowd: the worker plays frame k + 1 while the main thread draws frame k (as the frame loop
+  // does); mainMs is what the main thread spends per frame (asking, taking the frame in, updating the
+  // scene, the render call), workerMs the worker's simulation of one frame, wallMs the frame's wall time.
   benchFrames: async (n) => {
     settings.paused = true;
+    if (world.crowd) {
+      const c = world.crowd, s = { main: 0, ask: 0, take: 0, update: 0, render: 0, worker: 0, wall: 0 };
+      await exclusive(() => world.stepFrame());
+      for (let i = 0; i < n; i++) {
+        const t0 = performance.now();
+        const next = world.stepFrame();
+        const t1 = performance.now();
+        draw(1 / 60);
+        const t2 = performance.now();
+        await next;
+        const t3 = performance.now();
+        s.main += t1 - t0 + (t2 - t1) + c.receiveMs; s.ask += t1 - t0; s.take += c.receiveMs; s.render += hook.timings.renderMs;
+        s.update += t2 - t1 - hook.timings.renderMs; s.worker += c.latest.simMs; s.wall += t3 - t0;
+      }
+      return { mainMs: s.main / n, askMs: s.ask / n, takeMs: s.take / n, updateMs: s.update / n, renderMs: s.render / n, workerMs: s.worker / n, wallMs: s.wall / n };
+    }
     const s = { sim: 0, update: 0, render: 0 };
     for (let i = 0; i < n; i++) {
       const t0 = performance.now();

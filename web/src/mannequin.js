@@ -164,6 +164,14 @@ export class MannequinCrowd {
     this.data.set(skin.length + first * this.joints * 12 > this.data.length ? skin.subarray(0, this.data.length - first * this.joints * 12) : skin, first * this.joints * 12);
     this.texture.needsUpdate = true;
   }
+  // A full-size Float32Array (capacity * joints * 12) becomes the texture's data itself, no copy (the
+  // crowd worker's frames): true. Else it is copied (setSkins): false.
+  useSkins(skin) {
+    if (skin.length !== this.data.length) { this.setSkins(skin); return false; }
+    this.data = skin; this.texture.image.data = skin;
+    this.texture.needsUpdate = true;
+    return true;
+  }
   setColors(colors) {
     for (let i = 0; i < this.capacity; i++) this.mesh.setColorAt(i, colors[i % colors.length]);
     this.mesh.instanceColor.needsUpdate = true;

@@ -93,7 +93,15 @@ export function createCrowdTargets(scene, capacity) {
   const m = new THREE.Matrix4();
   return {
     mesh,
-    set(i, x, z, color) { m.makeTranslation(x, 0.012, z); mesh.setMatrixAt(i, m); mesh.setColorAt(i, color); mesh.instanceMatrix.needsUpdate = true; mesh.instanceColor.needsUpdate = true; },
+    // goals: Float32Array 2n (x, z); the colours are set once (the members', setColors).
+    setPositions(goals, n) {
+      for (let i = 0; i < n; i++) { m.makeTranslation(goals[2 * i], 0.012, goals[2 * i + 1]); mesh.setMatrixAt(i, m); }
+      mesh.instanceMatrix.needsUpdate = true;
+    },
+    setColors(colors) {
+      for (let i = 0; i < capacity; i++) mesh.setColorAt(i, colors[i % colors.length]);
+      mesh.instanceColor.needsUpdate = true;
+    },
     setCount(n) { mesh.count = n; },
   };
 }

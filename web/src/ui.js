@@ -14,7 +14,7 @@ function card(className, title, message, onClose) {
 
 export function createUi() {
   const hud = $('hud'), frameBox = $('frame'), notices = $('notices'), hint = $('hint'), panel = $('errors'), loading = $('loading');
-  let hintTimer = 0;
+  let hintTimer = 0, hudKeys = '', hudValues = [];
   const errors = [];
   const shown = new Map();  // notice key -> card
   const refresh = () => { panel.hidden = !panel.children.length; notices.hidden = !notices.children.length; };
@@ -22,8 +22,21 @@ export function createUi() {
     errors,
     notices: () => [...shown.entries()].map(([key, el]) => ({ key, text: el.querySelector('p').textContent })),
     loading(text) { loading.textContent = text; loading.hidden = !text; },
-    hud(rows) { hud.innerHTML = rows.map(([k, v]) => `<div><span>${k}</span><b>${v}</b></div>`).join(''); },
-    frame(text, visible) { frameBox.hidden = !visible; frameBox.textContent = text; },
+    // Rows of [label, value]: the same labels as before only change the values that changed (rebuilding
+    // the HUD's HTML every frame costs a crowd frame's main-thread budget).
+    hud(rows) {
+      const keys = rows.map(([k]) => k).join('\n');
+      if (keys !== hudKeys) {
+        hudKeys = keys;
+        hud.innerHTML = rows.map(([k]) => `<div><span>${k}</span><b></b></div>`).join('');
+        hudValues = [...hud.querySelectorAll('b')];
+      }
+      rows.forEach(([, v], i) => { if (hudValues[i].textContent !== v) hudValues[i].textContent = v; });
+    },
+    frame(text, visible) {
+      if (frameBox.hidden !== !visible) frameBox.hidden = !visible;
+      if (frameBox.textContent !== text) frameBox.textContent = text;
+    },
     // One card per key (a fallback says once what took over); an empty text removes it.
     notice(key, text, title = 'Note') {
       shown.get(key)?.remove();

@@ -3,15 +3,19 @@
 // Time advances one database frame at a time through the env's own step (Character.act, then
 // Character.playFrame until the step is over), so the page plays exactly what training and
 // evaluation play; the policy runs whenever a step ends. The crowd is one wasm Crowd
-// (shared/crowd/crowd.h): members are obstacle tasks that sense each other, one call per frame.
+// (shared/crowd/crowd.h: members are obstacle tasks that sense each other) run with its obstacle policy
+// in a Worker (src/crowd_worker.js): the world decides which frames play and when targets are set, the
+// worker plays them, and the page draws the latest frame that came back (src/crowd_client.js).
 
 const xyz = (p) => (p && p.length !== undefined ? [p[0], p[1], p[2]] : [p.x, p.y, p.z]);
 export const CONTROLLERS = ['rl', 'baseline', 'steer'];
 
 export class World {
   // policies: { plane: Policy|null, obstacles: Policy|null } (obstacles may arrive later: setPolicy)
-  constructor(M, db, index, policies, { seed = 1, crowdSize = 50 } = {}) {
-    this.M = M; this.db = db; this.index = index; this.policies = policies;
+  // crowdHost: () => the data set's CrowdWorker (made when the crowd is first entered).
+  constructor(M, db, index, policies, { seed = 1, crowdSize = 50, crowdHost = null } = {}) {
+    this.M = M; this.db = db; this.index = index; this.policies = policies; this.crowdHost = crowdHost;
+    this.live = false;  // the frame loop drives the crowd (advanceLive), not an awaited advance
     this.seed = seed; this.crowdSize = crowdSize;
     this.mode = 'plane'; this.controller = policies.plane ? 'rl' : 'baseline';
     this.level = 0; this.agents = []; this.crowd = null; this.simTime = 0; this.clock = 0; this.frameCount = 0;
@@ -26,7 +30,6 @@ export class World {
     this.searchStats = { steps: 0, sampled: 0, ms: 0, totalMs: 0, worstMs: 0 };  // ms: running mean (HUD)
     this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
     this.counts = { collision: 0, success: 0, timeout: 0 };
-    this.crowdMs = 0;  // running mean of the crowd's simulation per drawn frame
     this.scheduled = [];  // [frame, x, z]: targets set at a given simulated frame (replayed links)
     this.setMode('plane');
   }
@@ -35,7 +38,12 @@ export class World {
   // Which policy a mode runs: the crowd runs the obstacle policy (its members sense each other).
   policyFor(mode) { return this.policies[this._envOf(mode)] || null; }
   policy() { return this.controller === 'rl' ? this.policyFor(this.mode) : null; }
-  setPolicy(task, p) { this.policies[task] = p; }
+  setPolicy(task, p) { this.policies[task] = p; if (this.crowd) this._crowdPolicy(); }
+  // The crowd's worker runs the policy of the controller chosen (none: the baseline).
+  _crowdPolicy() {
+    const host = this.crowd.host;
+    return host.usePolicy(this.policy()).catch((e) => host._fail(e));
+  }
 
   setMode(mode) {
     if (!['plane', 'obstacles', 'crowd'].includes(mode)) throw new Error(`unknown mode '${mode}'`);
@@ -43,10 +51,12 @@ export class World {
     this.mode = mode;
     this.simTime = 0; this.clock = 0; this.frameCount = 0;
     if (mode === 'crowd') {
-      this.crowd = new this.M.Crowd(this.db, this.index, this.crowdSize, this.seed, { avoidance: this.avoidance, footLock: this.footLock });
-      this.frameSeconds = this.crowd.frameSeconds();
       if (this.controller === 'steer') this.controller = this.policyFor('crowd') ? 'rl' : 'baseline';
-      return;
+      const crowd = this.crowdHost().open(this.crowdSize, this.seed, { avoidance: this.avoidance, footLock: this.footLock });
+      this.crowd = crowd;
+      this._crowdPolicy();
+      // Resolves when the worker has the crowd's first frame (what the page draws).
+      return crowd.ready.then(() => { this.frameSeconds = crowd.frameSeconds(); });
     }
     const ch = new this.M.Character(this.db, this.index, this._envOf(mode), this.seed);
     if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next reset
@@ -67,6 +77,7 @@ export class World {
     if (c === 'rl' && !this.policyFor(this.mode)) throw new Error(`no RL policy loaded for the ${this._envOf(this.mode)} task`);
     if (c === 'steer' && this.mode === 'crowd') throw new Error('the crowd walks by itself: steering drives one character (plane or obstacles)');
     this.controller = c;
+    if (this.crowd) this._crowdPolicy();
   }
 
   setSearch(on) { this.search.on = !!on; }
@@ -98,11 +109,9 @@ export class World {
   setTarget(x, z) {
     if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('target must be finite');
     if (this.mode === 'crowd') {
-      // The whole crowd heads for the click, each to its own spot around it (a sunflower spiral).
-      for (let i = 0; i < this.crowd.size(); i++) {
-        const ang = i * 2.39996, r = 0.9 * Math.sqrt(i);
-        this.crowd.setGoal(i, x + Math.cos(ang) * r, z + Math.sin(ang) * r);
-      }
+      // The whole crowd heads for the click (each member to its own spot around it), from the frame
+      // after the ones already asked for: this.frameCount.
+      this.crowd.setTarget(x, z);
       return;
     }
     const a = this.agents[0];
@@ -116,23 +125,63 @@ export class World {
   // is over act first (one batched policy call).
   async advance(dt) {
     this.clock += dt;
+    if (this.crowd) {
+      this.live = false;
+      const crowd = this.crowd;
+      while (crowd.pending) await crowd.pending;
+      await this._crowdRun(this._owedFrames());
+      while (crowd.pending) await crowd.pending;
+      return;
+    }
     while (this.clock >= this.frameSeconds - 1e-9) {
       await this.stepFrame();
       this.clock -= this.frameSeconds;
     }
   }
 
+  // The frame loop's crowd: simulated time owed is asked of the worker whenever it is free (also as soon
+  // as a frame comes back), and the loop draws what it has; the main thread never waits for the worker.
+  advanceLive(dt) {
+    this.live = true;
+    // A worker slower than real time plays the crowd slower, with no backlog to catch up on.
+    this.clock = Math.min(this.clock + dt, Math.max(dt, 0.25));
+    this._pump();
+  }
+  _pump() {
+    const crowd = this.crowd;
+    if (!this.live || !crowd || crowd.pending || crowd.closed) return;
+    const n = this._owedFrames();
+    if (!n) return;
+    this._crowdRun(n).then(() => { if (this.crowd === crowd) this._pump(); }, () => { /* crowd.host.failure: the loop reports it */ });
+  }
+  _owedFrames() {
+    let n = 0;
+    while (this.clock >= this.frameSeconds - 1e-9) { this.clock -= this.frameSeconds; n++; }
+    return n;
+  }
+  // Asks the worker for n frames, with the targets scheduled for them set at their frames.
+  _crowdRun(n) {
+    const ops = [];
+    for (let left = n; left > 0;) {
+      while (this.scheduled.length && this.scheduled[0][0] <= this.frameCount) { const [, x, z] = this.scheduled.shift(); ops.push(['target', x, z]); }
+      const k = Math.min(left, this.scheduled.length ? Math.max(1, this.scheduled[0][0] - this.frameCount) : left);
+      ops.push(['frames', k]);
+      left -= k; this.frameCount += k; this.simTime += k * this.frameSeconds;
+    }
+    return ops.length ? this.crowd.run(ops) : Promise.resolve();
+  }
+
   // One database frame for everybody.
   async stepFrame() {
-    while (this.scheduled.length && this.scheduled[0][0] <= this.frameCount) { const [, x, z] = this.scheduled.shift(); this.setTarget(x, z); }
     if (this.crowd) {
-      await this._crowdActs();
-      this.crowd.playFrame();
-    } else {
-      const a = this.agents[0];
-      if (!a.ch.stepping()) await this._rlStep(a);
-      if (a.ch.playFrame()) this._afterStep(a);
+      this.live = false;
+      while (this.crowd.pending) await this.crowd.pending;
+      return this._crowdRun(1);
     }
+    while (this.scheduled.length && this.scheduled[0][0] <= this.frameCount) { const [, x, z] = this.scheduled.shift(); this.setTarget(x, z); }
+    const a = this.agents[0];
+    if (!a.ch.stepping()) await this._rlStep(a);
+    if (a.ch.playFrame()) this._afterStep(a);
     this.frameCount++;
     this.simTime += this.frameSeconds;
     this.onFrame?.();
@@ -142,20 +191,6 @@ export class World {
   async stepRl() {
     if (this.crowd) return this.stepFrame();
     do await this.stepFrame(); while (this.agents[0].ch.stepping());
-  }
-
-  async _crowdActs() {
-    const c = this.crowd, k = c.idleCount();
-    if (!k) return;
-    const policy = this.policy();
-    if (policy) {
-      const obs = Float32Array.from(c.observeIdle());
-      const actions = await policy.run(obs, k);  // one batched call for the members whose step ended
-      this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
-      c.actIdle(actions);
-    } else {
-      c.actIdle(Float32Array.from(c.baselineIdle()));
-    }
   }
 
   _action(a) {
