@@ -71,12 +71,12 @@ test('crowd benchmark: main thread and worker ms per frame at 50 / 200 / 500 / 1
   for (const n of [50, 200, 500, 1000]) {
     await page.evaluate((n) => window.__mmrl.setCrowdSize(n), n);
     await page.evaluate(() => window.__mmrl.simulate(1));  // past the stagger of the first steps
-    const r = await page.evaluate((k) => window.__mmrl.benchFrames(k), n >= 500 ? 10 : 30);
+    const r = await page.evaluate((k) => window.__mmrl.benchFrames(k), 10);
     assert.equal(await page.evaluate(() => window.__mmrl.stats().agents), n);
     rows.push(`${n}: main thread ${r.mainMs.toFixed(2)} ms/frame (scene update ${r.updateMs.toFixed(2)} + render call ${r.renderMs.toFixed(2)} + asking and taking the frame in), ` +
       `worker ${r.workerMs.toFixed(2)} ms/frame simulated, wall ${r.wallMs.toFixed(2)} ms/frame`);
   }
-  t.diagnostic(`crowd benchmark (the worker plays frame k+1 while the main thread draws frame k; 30 frames each, 10 at 500 and 1000, 640 x 360, obstacle policy, foot lock on): ${rows.join('; ')}`);
+  t.diagnostic(`crowd benchmark (the worker plays frame k+1 while the main thread draws frame k; 10 frames each, 640 x 360, obstacle policy, foot lock on): ${rows.join('; ')}`);
   assert.ok((await page.evaluate(() => window.__mmrl.allJoints())).every(Number.isFinite));
   assert.deepEqual(problems, []);
   await page.close();

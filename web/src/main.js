@@ -91,9 +91,9 @@ async function policyFor(task) {
   return policy;
 }
 
+const datasetUrl = (name) => (name === 'default' ? params.get('db') || manifest.database : manifest.datasets?.[name]?.database);
 async function loadDataset(name) {
-  const entry = (manifest.datasets || {})[name];
-  const url = name === 'default' ? params.get('db') || manifest.database : entry?.database;
+  const url = datasetUrl(name);
   if (name !== 'default' && !url) throw new Error(`no ${name} data set in this build`);
   let loaded;
   try {
@@ -148,6 +148,7 @@ async function start() {
     const [f, x, z] = c.split(':').map(Number);
     if ([f, x, z].every(Number.isFinite)) { world.schedule(f, x, z); clicks.push([f, x, z]); }
   }
+  saveUrl();  // the link keeps its clicks (entering the mode above cleared the episode's)
   buildGui();
   installInput();
   hook.timings.interactiveMs = performance.now() - t0;
@@ -542,7 +543,11 @@ Object.assign(hook, {
   },
   // The crowd at another size (the benchmark): views grow to fit.
   setCrowdSize: async (n) => { world.crowdSize = n; await applyMode('crowd'); },
-  simulate: async (seconds, chunk = 1 / 30) => { for (let t = 0; t < seconds - 1e-9; t += chunk) await simulate(Math.min(chunk, seconds - t)); },
+  // The crowd's worker plays it all in one request (a round trip per chunk would wait on the page's frames).
+  simulate: async (seconds, chunk = 1 / 30) => {
+    if (world.crowd) return simulate(seconds);
+    for (let t = 0; t < seconds - 1e-9; t += chunk) await simulate(Math.min(chunk, seconds - t));
+  },
   groundToScreen: (x, z) => view.toScreen(x, 0, z),
   camera: () => ({ azimuth: view.azimuth(), distance: view.distance(), target: view.controls.target.toArray(), position: view.camera.position.toArray() }),
   lastStep: () => world.agents[0].ch.lastStep(),
