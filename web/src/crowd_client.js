@@ -59,7 +59,14 @@ export class RemoteCrowd {
     this.version = 0; this.goalsVersion = 0; this.spare = [];
     this.latest = null; this.goalsArray = new Float32Array(2 * size);
     this.receiveMs = 0;  // main-thread ms taking the last frame in
-    this.ready = host.ready.then(() => host.call({ type: 'crowd', size, seed, avoidance, footLock })).then((f) => this._take(f));
+    // Settings and targets given before the worker has the crowd wait for it, in order.
+    this.early = [];
+    this.ready = host.ready.then(() => {
+      const made = host.call({ type: 'crowd', size, seed, avoidance, footLock });
+      for (const m of this.early.splice(0)) host.post(m);
+      this.early = null;
+      return made;
+    }).then((f) => this._take(f));
   }
 
   _take(f) {
@@ -101,9 +108,10 @@ export class RemoteCrowd {
   stats() { return this.latest.stats; }
   stepMs() { return this.latest.stepMs; }  // the worker's running mean of one simulated frame
   policyMs() { return this.latest.policyMs; }
-  setTarget(x, z) { this.host.post({ type: 'target', x, z }); }
-  setAvoidance(on) { this.host.post({ type: 'avoidance', on }); }
-  setFootLock(on) { this.host.post({ type: 'footLock', on }); }
-  clearStats() { this.host.post({ type: 'clearStats' }); }
-  delete() { if (!this.closed) { this.closed = true; this.host.post({ type: 'close' }); } }
+  _post(m) { if (this.early) this.early.push(m); else this.host.post(m); }
+  setTarget(x, z) { this._post({ type: 'target', x, z }); }
+  setAvoidance(on) { this._post({ type: 'avoidance', on }); }
+  setFootLock(on) { this._post({ type: 'footLock', on }); }
+  clearStats() { this._post({ type: 'clearStats' }); }
+  delete() { if (!this.closed) { this.closed = true; this._post({ type: 'close' }); } }
 }

@@ -103,11 +103,12 @@ async function handle(m) {
       frameMessage(m.id, frames ? (performance.now() - t0) / frames : 0, frames);
       return;
     }
-    case 'target': target(m.x, m.z); break;
     case 'controller': rl = !!m.rl; break;
-    case 'avoidance': crowd.setAvoidance(m.on); crowd.clearStats(); break;
-    case 'footLock': crowd.setFootLock(m.on); break;
-    case 'clearStats': crowd.clearStats(); break;
+    // Settings for a crowd closed meanwhile (the page left the mode) have nothing to act on.
+    case 'target': if (crowd) target(m.x, m.z); break;
+    case 'avoidance': if (crowd) { crowd.setAvoidance(m.on); crowd.clearStats(); } break;
+    case 'footLock': crowd?.setFootLock(m.on); break;
+    case 'clearStats': crowd?.clearStats(); break;
     case 'close': crowd?.delete(); crowd = null; break;
     default: throw new Error(`crowd worker: unknown message '${m.type}'`);
   }

@@ -522,11 +522,11 @@ Object.assign(hook, {
         const next = world.stepFrame();
         const t1 = performance.now();
         draw(1 / 60);
-        const t2 = performance.now();
+        const t2 = performance.now(), render = hook.timings.renderMs;  // the loop may draw while we wait
         await next;
         const t3 = performance.now();
-        s.main += t1 - t0 + (t2 - t1) + c.receiveMs; s.ask += t1 - t0; s.take += c.receiveMs; s.render += hook.timings.renderMs;
-        s.update += t2 - t1 - hook.timings.renderMs; s.worker += c.latest.simMs; s.wall += t3 - t0;
+        s.main += t1 - t0 + (t2 - t1) + c.receiveMs; s.ask += t1 - t0; s.take += c.receiveMs; s.render += render;
+        s.update += t2 - t1 - render; s.worker += c.latest.simMs; s.wall += t3 - t0;
       }
       return { mainMs: s.main / n, askMs: s.ask / n, takeMs: s.take / n, updateMs: s.update / n, renderMs: s.render / n, workerMs: s.worker / n, wallMs: s.wall / n };
     }
