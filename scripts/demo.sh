@@ -25,7 +25,7 @@ need() {  # file task set minutes
 need plane.onnx plane default 4
 need "plane-$cmu_id.onnx" plane cmu 9
 need obstacles.onnx obstacles default 30
-need "obstacles-$cmu_id.onnx" obstacles cmu 12
+need "obstacles-$cmu_id.onnx" obstacles cmu 10
 
 echo "== web build";     npm run -s build:web
 echo "== serving"
