@@ -30,7 +30,7 @@ test('foot lock: on by default, switchable, skate measured before and after it',
   await page.close();
 });
 
-test('data set switch: CMU motion capture loads on demand with its own plane policy', async (t) => {
+test('data set switch: CMU motion capture loads on demand with its own plane and obstacle policies', async (t) => {
   const { page, problems, requests } = await openPage(env);
   await waitReady(page, 60000);
   assert.ok(!requests.some((u) => /cmu/.test(u)), 'nothing of the CMU set in the default page');
@@ -54,6 +54,7 @@ test('data set switch: CMU motion capture loads on demand with its own plane pol
   await page.waitForTimeout(2500);
   await screenshot(page, 'cmu-closeup');
   await page.evaluate(() => window.__mmrl.setMode('crowd'));
+  assert.equal(await page.evaluate(() => window.__mmrl.policies.obstacles), true, 'the CMU obstacle policy drives its crowd');
   await page.waitForTimeout(3000);
   await screenshot(page, 'cmu-crowd');
   assert.deepEqual(problems, []);
