@@ -8,17 +8,18 @@
 // Prints the played frames every 0.1 s and the quality report of the click.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
 #include "native/cli/commands.h"
+#include "native/cli/option_ranges.h"
 #include "native/onnx/onnx_policy.h"
 #include "native/tasks/run_database.h"
 #include "shared/env/click_target.h"
 #include "shared/db/features.h"
 #include "shared/env/baseline.h"
 #include "shared/env/plane_env.h"
+#include "shared/io/atomic_file.h"
 #include "shared/quality/arrival_tracker.h"
 #include "shared/quality/motion_quality.h"
 #include "shared/quality/quality_format.h"
@@ -38,6 +39,7 @@ struct ClickArgs {
 void run_click(const ClickArgs& a) {
   if (a.policy.empty() == a.controller.empty()) throw std::runtime_error("click: give exactly one of --policy or --controller baseline");
   if (!a.controller.empty() && a.controller != "baseline") throw std::runtime_error("click: the only controller is 'baseline'");
+  if (!a.json.empty()) io::check_writable(a.json);  // before the click is played, not after it
   const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
   PlaneEnvConfig config;
@@ -131,7 +133,7 @@ void run_click(const ClickArgs& a) {
               r.success ? "yes" : "no", r.time_to_target, r.settled ? "yes" : "no", r.settle_seconds, r.final_distance,
               r.final_speed);
   if (!a.json.empty())
-    std::ofstream(a.json) << "{\"quality\":" << motion_quality_json(q) << ",\"arrival\":" << arrival_run_json(r) << "}\n";
+    io::write_file_atomic(a.json, "{\"quality\":" + motion_quality_json(q) + ",\"arrival\":" + arrival_run_json(r) + "}\n");
 }
 
 mmrl::cli::Registrar reg("click", [](CLI::App& app) {
@@ -141,20 +143,24 @@ mmrl::cli::Registrar reg("click", [](CLI::App& app) {
   cmd->add_option("--controller", a->controller, "baseline");
   cmd->add_option("--db", a->db, "database file")->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "the page's seed (Character reset)")->capture_default_str();
-  cmd->add_option("--walk", a->walk, "seconds of the page's first walk before the click")->capture_default_str();
-  cmd->add_option("--distance", a->distance, "metres from the character to the click")->capture_default_str();
-  cmd->add_option("--angle", a->angle, "degrees from its facing, positive to its left")->capture_default_str();
-  cmd->add_option("--seconds", a->seconds, "seconds played after the click")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "the page's seed (Character reset)")->capture_default_str()->check(mmrl::cli::any_seed());
+  cmd->add_option("--walk", a->walk, "seconds of the page's first walk before the click")->capture_default_str()
+      ->check(mmrl::cli::in_range<float>(0.0f, 600.0f));
+  cmd->add_option("--distance", a->distance, "metres from the character to the click")->capture_default_str()
+      ->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
+  cmd->add_option("--angle", a->angle, "degrees from its facing, positive to its left")->capture_default_str()
+      ->check(mmrl::cli::in_range<float>(-360.0f, 360.0f));
+  cmd->add_option("--seconds", a->seconds, "seconds played after the click")->capture_default_str()
+      ->check(mmrl::cli::in_range<float>(0.0f, 3600.0f));
   cmd->add_flag("!--no-arrival", a->arrival, "keep the controller acting inside the success radius");
   cmd->add_option("--present", a->present, "metres: the farthest goal the policy observes (0: as it is; default: the page's)")
-      ->check(CLI::Range(0.0f, 1000.0f));
+      ->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
   cmd->add_option("--brake", a->brake, "seconds: a stop starts once the target is nearer than speed * this / 2 (default: the page's)")
-      ->check(CLI::Range(0.0f, 10.0f));
+      ->check(mmrl::cli::in_range<float>(0.0f, 10.0f));
   cmd->add_option("--brake-min-speed", a->brake_min_speed, "m/s: only faster runs brake early (default: the page's)")
-      ->check(CLI::Range(0.0f, 20.0f));
+      ->check(mmrl::cli::in_range<float>(0.0f, 20.0f));
   cmd->add_option("--reach", a->reach, "metres: farthest the arrival query's positions reach (default: the page's)")
-      ->check(CLI::Range(0.1f, 10.0f));
+      ->check(mmrl::cli::in_range<float>(0.1f, 10.0f));
   cmd->add_flag("!--no-trace", a->trace, "do not print the frames");
   cmd->add_option("--json", a->json, "write the click's quality figures as JSON here");
   cmd->callback([a] { run_click(*a); });
