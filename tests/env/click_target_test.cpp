@@ -12,13 +12,23 @@ using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
 
+namespace {
+
+// A plane env reset with `seed`, its character then put at the origin facing +Z (local = world).
+PlaneEnv env_at_origin(const PlaneEnvConfig& config, uint64_t seed) {
+  PlaneEnv env(env_database(), env_index(), config);
+  std::mt19937_64 rng(seed);
+  env.reset(rng);
+  env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);
+  return env;
+}
+
+}  // namespace
+
 TEST_CASE("click target: a far goal is observed at the farthest training distance, along its direction",
           "[env][click]") {
-  PlaneEnvConfig config;
-  PlaneEnv env(env_database(), env_index(), config);
-  std::mt19937_64 rng(2);
-  env.reset(rng);
-  env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);  // facing +Z: local = world
+  const PlaneEnvConfig config;
+  PlaneEnv env = env_at_origin(config, 2);
   const ClickTargetRule rule = plane_click_rule(config);
   CHECK(rule.present_distance == Approx(2.5f * std::sqrt(2.0f)));  // the 5 m square's corner
   CHECK(rule.arrival.radius == config.success_radius);
@@ -48,11 +58,8 @@ TEST_CASE("click target: a far goal is observed at the farthest training distanc
 
 TEST_CASE("click target: reaching the radius latches until the next target, a run brakes before it",
           "[env][click]") {
-  PlaneEnvConfig config;
-  PlaneEnv env(env_database(), env_index(), config);
-  std::mt19937_64 rng(4);
-  env.reset(rng);
-  env.matcher().reset(env.matcher().frame(), Vec3::Zero(), 0.0f);
+  const PlaneEnvConfig config;
+  PlaneEnv env = env_at_origin(config, 4);
   ClickTargetRule rule = plane_click_rule(config);
   rule.brake_seconds = 0.0f;
   ClickTarget target(rule);
