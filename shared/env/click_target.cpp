@@ -71,13 +71,6 @@ void ClickTarget::update(const GoalTask& env) {
   else if (stopping_ && speed < rule_.rest_speed) stopping_ = false;  // stopped short: walk on
 }
 
-Vec2 ClickTarget::presented_goal(const GoalTask& env) const {
-  Vec2 g = env.goal_local();
-  const float d = g.norm();
-  if (rule_.present_distance > 0.0f && d > rule_.present_distance) g *= rule_.present_distance / d;
-  return g;
-}
-
 void ClickTarget::observe(const GoalTask& env, float* obs) const {
   env.observe(obs);
   present_goal(env.observation_layout(), rule_.present_distance, obs);

@@ -55,8 +55,6 @@ class ClickTarget {
 
   // The env's observation with its goal ("goal" slice, times the layout's goal_obs_scale) presented.
   void observe(const GoalTask& env, float* obs) const;
-  // The goal as presented, metres in the root frame.
-  Vec2 presented_goal(const GoalTask& env) const;
   // The arrival query (12 normalized trajectory numbers) for the env's goal: its positions reach as
   // far as the goal when the stop started further than the rule's reach (a braking run).
   void arrival_query(const GoalTask& env, float* action12) const;
