@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "native/cli/click_rule_options.h"
 #include "native/cli/commands.h"
 #include "native/cli/option_ranges.h"
 #include "native/onnx/onnx_policy.h"
@@ -32,7 +33,7 @@ struct ClickArgs {
   std::string policy, controller, db, cache = "runs/.cache", json;
   uint64_t seed = 1;
   float walk = 2.5f, distance = 6.0f, angle = 90.0f, seconds = 8.0f;
-  float present = -1.0f, brake = -1.0f, brake_min_speed = -1.0f, reach = -1.0f;  // < 0: the page's (plane_click_rule)
+  cli::ClickRuleOptions rule;
   bool arrival = true, trace = true;
 };
 
@@ -55,11 +56,7 @@ void run_click(const ClickArgs& a) {
   Matcher& m = env.matcher();
   env.set_goal(m.root_position() + Vec3(0.5f, 0.0f, 4.0f));
 
-  ClickTargetRule rule = plane_click_rule(config, policy != nullptr);
-  if (a.present >= 0.0f) rule.present_distance = a.present;
-  if (a.brake >= 0.0f) rule.brake_seconds = a.brake;
-  if (a.brake_min_speed >= 0.0f) rule.brake_min_speed = a.brake_min_speed;
-  if (a.reach >= 0.0f) rule.arrival_reach_max = a.reach;
+  const ClickTargetRule rule = cli::with_options(plane_click_rule(config, policy != nullptr), a.rule);
   ClickTarget target(rule);
   target.update(env);
   QualityMeter meter(db);
@@ -153,14 +150,7 @@ mmrl::cli::Registrar reg("click", [](CLI::App& app) {
   cmd->add_option("--seconds", a->seconds, "seconds played after the click")->capture_default_str()
       ->check(mmrl::cli::in_range<float>(0.0f, 3600.0f));
   cmd->add_flag("!--no-arrival", a->arrival, "keep the controller acting inside the success radius");
-  cmd->add_option("--present", a->present, "metres: the farthest goal the policy observes (0: as it is; default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
-  cmd->add_option("--brake", a->brake, "seconds: a stop starts once the target is nearer than speed * this / 2 (default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.0f, 10.0f));
-  cmd->add_option("--brake-min-speed", a->brake_min_speed, "m/s: only faster runs brake early (default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.0f, 20.0f));
-  cmd->add_option("--reach", a->reach, "metres: farthest the arrival query's positions reach (default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.1f, 10.0f));
+  mmrl::cli::add_click_rule_options(cmd, &a->rule);
   cmd->add_flag("!--no-trace", a->trace, "do not print the frames");
   cmd->add_option("--json", a->json, "write the click's quality figures as JSON here");
   cmd->callback([a] { run_click(*a); });

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "native/cli/click_rule_options.h"
 #include "native/cli/commands.h"
 #include "native/cli/option_ranges.h"
 #include "native/eval/onnx_controller.h"
@@ -40,8 +41,7 @@ struct EvalArgs {
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
   bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
-  float present = -1.0f;    // plane policy: farthest goal observed (< 0: the page's, plane_click_rule)
-  float brake = -1.0f, brake_min_speed = -1.0f;  // quality episodes' braking (< 0: the page's)
+  cli::ClickRuleOptions click;  // plane: the page's click rules, as the policy's goal is presented and in quality episodes
 };
 
 void run_eval(const EvalArgs& a) {
@@ -61,16 +61,15 @@ void run_eval(const EvalArgs& a) {
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
   auto batch = tasks::make_task_batch(env, db, index, a.episodes, {true, false});
   batch->set_level(kCurriculumMaxLevel);
+  const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, policy != nullptr), a.click);
   eval::Controller controller;
   std::string label;
   if (policy) {
     policy->check_compatible(env, batch->observation_layout_json(), db.id);
     controller = eval::onnx_controller(*policy);
     label = a.policy;
-    if (env == "plane") {  // the page's presentation of far goals (a no-op on goals the task trains on)
-      const float present = a.present >= 0.0f ? a.present : plane_click_rule(PlaneEnvConfig{}).present_distance;
-      controller = eval::with_goal_presentation(std::move(controller), present);
-    }
+    if (env == "plane")  // the page's presentation of far goals (a no-op on goals the task trains on)
+      controller = eval::with_goal_presentation(std::move(controller), click.present_distance);
   } else {
     controller = a.controller == "planner" ? eval::planner_controller(a.planner) : eval::baseline_controller();
     label = a.controller;
@@ -101,9 +100,7 @@ void run_eval(const EvalArgs& a) {
     eval::QualityEvalOptions qo;
     qo.episodes = a.episodes;
     qo.seed = a.seed;
-    qo.click = plane_click_rule(PlaneEnvConfig{}, policy != nullptr);
-    if (a.brake >= 0.0f) qo.click.brake_seconds = a.brake;
-    if (a.brake_min_speed >= 0.0f) qo.click.brake_min_speed = a.brake_min_speed;
+    qo.click = click;
     const eval::QualityEvalResult q =
         eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
     const MotionQuality data = captured_quality(db).report();
@@ -152,12 +149,7 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
       ->group("Experiment tools");
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
-  cmd->add_option("--present", a->present, "plane policy: metres, the farthest goal it observes (0: as it is; default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.0f, 1000.0f));
-  cmd->add_option("--brake", a->brake, "plane quality: seconds, a run's stop starts once the target is nearer than speed * this / 2 (default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.0f, 10.0f))->group("Experiment tools");
-  cmd->add_option("--brake-min-speed", a->brake_min_speed, "plane quality: m/s, only faster runs brake early (default: the page's)")
-      ->check(mmrl::cli::in_range<float>(0.0f, 20.0f))->group("Experiment tools");
+  mmrl::cli::add_click_rule_options(cmd, &a->click, "Experiment tools");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
