@@ -42,7 +42,6 @@ struct EvalArgs {
   uint64_t seed = 1000003;  // the trainer's default eval_seed
   bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
   cli::ClickRuleOptions click;  // plane: the page's click rules, as the policy's goal is presented and in quality episodes
-  float step_seconds = PlaneEnvConfig{}.step_seconds;  // plane: the RL step (a policy trained with another one)
 };
 
 void run_eval(const EvalArgs& a) {
@@ -60,9 +59,7 @@ void run_eval(const EvalArgs& a) {
   const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
-  tasks::TaskOptions task{true, false};
-  task.plane.step_seconds = a.step_seconds;
-  auto batch = tasks::make_task_batch(env, db, index, a.episodes, task);
+  auto batch = tasks::make_task_batch(env, db, index, a.episodes, {true, false});
   batch->set_level(kCurriculumMaxLevel);
   const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, policy != nullptr), a.click);
   eval::Controller controller;
@@ -105,7 +102,7 @@ void run_eval(const EvalArgs& a) {
     qo.seed = a.seed;
     qo.click = click;
     const eval::QualityEvalResult q =
-        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index, task.plane), controller, qo);
+        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
     const MotionQuality data = captured_quality(db).report();
     const std::string who = policy ? "policy" : a.controller;
     std::printf("%s", format_quality_table({{who, &q.motion, &q.arrival},
@@ -153,8 +150,6 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   mmrl::cli::add_click_rule_options(cmd, &a->click, "Experiment tools");
-  cmd->add_option("--step-seconds", a->step_seconds, "plane: seconds per RL step (a policy trained with --set plane_step_seconds=S)")
-      ->capture_default_str()->check(mmrl::cli::in_range<float>(0.02f, 2.0f))->group("Experiment tools");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();

@@ -28,8 +28,6 @@ void for_each_field(Config& c, F&& f) {
   f("max_grad_norm", c.max_grad_norm); f("norm_adv", c.norm_adv); f("target_kl", c.target_kl);
   f("eval_episodes", c.eval_episodes); f("eval_seed", c.eval_seed); f("checkpoint_every", c.checkpoint_every);
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
-  f("query_gap_penalty", c.query_gap_penalty); f("action_rate_penalty", c.action_rate_penalty);
-  f("plane_step_seconds", c.plane_step_seconds);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
 }
@@ -177,21 +175,6 @@ void validate(const PpoConfig& c) {
   need(c.bc_coef >= 0 && std::isfinite(c.bc_coef), "bc_coef must be >= 0");
   need(c.bc_steps >= 0, "bc_steps must be >= 0");
   need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
-  need(std::isfinite(c.query_gap_penalty) && c.query_gap_penalty >= 0 && c.query_gap_penalty <= 100 &&
-           std::isfinite(c.action_rate_penalty) && c.action_rate_penalty >= 0 && c.action_rate_penalty <= 100,
-       "query_gap_penalty and action_rate_penalty must be in 0..100");
-  need(std::isfinite(c.plane_step_seconds) && c.plane_step_seconds >= 0.02f && c.plane_step_seconds <= 2.0f,
-       "plane_step_seconds must be in 0.02..2");
-}
-
-tasks::TaskOptions task_options(const PpoConfig& c, bool curriculum) {
-  tasks::TaskOptions o;
-  o.hit_reward = c.hit_reward;
-  o.curriculum = curriculum && c.curriculum;
-  o.plane.query_gap_penalty = c.query_gap_penalty;
-  o.plane.action_rate_penalty = c.action_rate_penalty;
-  o.plane.step_seconds = c.plane_step_seconds;
-  return o;
 }
 
 }  // namespace mmrl::ppo

@@ -4,8 +4,6 @@
 #include <cstdint>
 #include <string>
 
-#include "native/tasks/task_env.h"
-
 namespace mmrl::ppo {
 
 // Upper bounds of the numeric keys and options: a thread count or a run length beyond them is refused.
@@ -53,10 +51,6 @@ struct PpoConfig {
   // Obstacle task switches (the paper's ablations: --no-hit-reward, --no-curriculum).
   bool hit_reward = true;
   bool curriculum = true;
-  // Plane task (PlaneEnvConfig): reward terms on the query (0 = the paper's reward) and the RL step.
-  float query_gap_penalty = 0.0f;
-  float action_rate_penalty = 0.0f;
-  float plane_step_seconds = 0.2f;
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading
@@ -74,8 +68,6 @@ PpoConfig load_config(const std::string& path);
 // "key=value": value parsed as the key's type; unknown key throws naming the known ones.
 void apply_override(PpoConfig& c, const std::string& assignment);
 int64_t batch_size(const PpoConfig& c);                  // num_envs * rollout_steps
-// The task the config trains on (evaluation: curriculum false, the hardest level throughout).
-tasks::TaskOptions task_options(const PpoConfig& c, bool curriculum = true);
 void validate(const PpoConfig& c);                       // throws on nonsense (zero envs, ...)
 
 }  // namespace mmrl::ppo

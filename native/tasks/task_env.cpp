@@ -120,12 +120,6 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
     config.hit_reward = options.hit_reward;
     return std::make_unique<CurriculumBatch>(db, index, n, config, options.curriculum);
   }
-  if (env_name == "plane") {
-    const Database* d = &db;
-    const SearchIndex* ix = &index;
-    const PlaneEnvConfig config = options.plane;
-    return make_vec_batch([d, ix, config] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix, config)); }, index, n);
-  }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);
 }
 

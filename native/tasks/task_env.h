@@ -3,7 +3,6 @@
 #include <functional>
 
 #include "native/tasks/batch_env.h"
-#include "shared/env/plane_env.h"
 #include "shared/search/search.h"
 
 namespace mmrl::tasks {
@@ -19,12 +18,7 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
 
 // Switches of the obstacle task (ignored by "plane"). With curriculum the batch starts at level 0
 // and BatchEnv::end_iteration promotes it; without, it stays at level 10. set_level overrides.
-// `plane`: the plane task's configuration (ignored by "obstacles").
-struct TaskOptions {
-  bool hit_reward = true;
-  bool curriculum = true;
-  PlaneEnvConfig plane;
-};
+struct TaskOptions { bool hit_reward = true; bool curriculum = true; };
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options);
 

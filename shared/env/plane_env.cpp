@@ -1,7 +1,6 @@
 // The plane target-location task: reset, observation, the split step, reward and termination.
 #include "shared/env/plane_env.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,8 +21,6 @@ const PlaneEnvConfig& checked(const PlaneEnvConfig& c) {
   if (!std::isfinite(c.success_bonus)) fail("success_bonus must be finite");
   if (c.max_steps <= 0) fail("max_steps must be > 0");
   if (!(c.goal_obs_scale > 0.0f) || !std::isfinite(c.goal_obs_scale)) fail("goal_obs_scale must be > 0");
-  if (!(c.query_gap_penalty >= 0.0f) || !std::isfinite(c.query_gap_penalty)) fail("query_gap_penalty must be >= 0");
-  if (!(c.action_rate_penalty >= 0.0f) || !std::isfinite(c.action_rate_penalty)) fail("action_rate_penalty must be >= 0");
   return c;
 }
 
@@ -49,26 +46,7 @@ PlaneEnv::PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig 
   layout_ = plane_layout(config_);
 }
 
-void PlaneEnv::reset(std::mt19937_64& g) {
-  start_episode(g, config_.goal_area, config_.goal_min_distance);
-  has_previous_ = false;
-}
-
-void PlaneEnv::start_step(const SearchResult& result, StepInfo& info) {
-  GoalTask::start_step(result, info);
-  penalty_ = 0.0f;
-  if (info.action_invalid) return;
-  const float* t = matcher_.current_feature() + feature::kTrajectoryBegin;
-  float gap = 0.0f, rate = 0.0f;
-  for (int i = 0; i < ActionLayout::kSize; ++i) {
-    gap += (action_[i] - t[i]) * (action_[i] - t[i]);
-    rate += (action_[i] - previous_action_[i]) * (action_[i] - previous_action_[i]);
-  }
-  penalty_ = config_.query_gap_penalty * gap / ActionLayout::kSize;
-  if (has_previous_) penalty_ += config_.action_rate_penalty * rate / ActionLayout::kSize;
-  std::copy(action_, action_ + ActionLayout::kSize, previous_action_);
-  has_previous_ = true;
-}
+void PlaneEnv::reset(std::mt19937_64& g) { start_episode(g, config_.goal_area, config_.goal_min_distance); }
 
 void PlaneEnv::observe(float* obs) const { observe_character_and_goal(obs, config_.goal_obs_scale); }
 
@@ -76,7 +54,6 @@ bool PlaneEnv::play_frame(StepInfo& info) {
   matcher_.advance(frames_.next());
   if (!frames_.done()) return false;
   finish_step(config_.success_radius, config_.success_bonus, config_.max_steps, info);
-  info.reward -= penalty_;
   return true;
 }
 

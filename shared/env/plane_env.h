@@ -22,17 +22,12 @@ struct PlaneEnvConfig {
   float success_bonus = 50.0f;  // > 1/(1-gamma): reaching must beat hovering near the goal collecting exp(-|g|)
   int max_steps = 200;             // timeout at t >= max_steps
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
-  // Reward terms that keep the policy's queries on what the database holds (0: off, the paper's reward):
-  float query_gap_penalty = 0.0f;    // x mean squared gap between the action and the played frame's t (normalized)
-  float action_rate_penalty = 0.0f;  // x mean squared change of the action from the step before (normalized)
   MatcherConfig matcher = plane_env_default_matcher();
 };
 
 // Observation: [c (15, normalized feature of the frame playing), g (2: goal x,z in root frame * goal_obs_scale)].
 // Reward per step: exp(-|g|) (|g| = root ground distance to the goal after the step, metres);
 // + success_bonus and done when |g| < success_radius; done (timeout) when t >= max_steps.
-// Minus query_gap_penalty * mean((a - t of the frame the step plays)^2) and action_rate_penalty *
-// mean((a - previous a)^2), both over the 12 normalized trajectory dims.
 // A rejected (NaN/inf) action earns 0 and keeps playing the current frame for the step.
 // Reset: random searchable frame, root at the origin with a random heading, goal uniform in
 // the goal_area square centred on the start, at least goal_min_distance away.
@@ -41,16 +36,12 @@ class PlaneEnv : public GoalTask {
   PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig config = {});
   void reset(std::mt19937_64& rng) override;
   void observe(float* obs) const override;
-  void start_step(const SearchResult& result, StepInfo& info) override;
   bool play_frame(StepInfo& info) override;
   std::string name() const override { return "plane"; }
   const PlaneEnvConfig& config() const { return config_; }
 
  private:
   PlaneEnvConfig config_;
-  float penalty_ = 0.0f;  // the step's query terms, taken off its reward when it finishes
-  float previous_action_[ActionLayout::kSize] = {};
-  bool has_previous_ = false;
 };
 
 }  // namespace mmrl

@@ -7,7 +7,6 @@
 
 #include "env_fixture.h"
 #include "shared/db/features.h"
-#include "shared/env/matching_step.h"
 #include "shared/env/plane_env.h"
 
 using namespace mmrl;
@@ -96,44 +95,6 @@ TEST_CASE("reward is exp(-distance) after the step", "[env][plane]") {
     CHECK_FALSE(info.action_invalid);
     CHECK(env.steps() == i + 1);
   }
-}
-
-TEST_CASE("query terms: the reward loses the gap to the played frame's t and the action's change", "[env][plane]") {
-  PlaneEnvConfig plain, terms;
-  plain.success_radius = terms.success_radius = 0.0f;
-  terms.query_gap_penalty = 0.5f;
-  terms.action_rate_penalty = 0.25f;
-  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), terms);
-  std::mt19937_64 ra(5), rb(5);
-  a.reset(ra);
-  b.reset(rb);
-  std::vector<float> previous;
-  for (int i = 0; i < 8; ++i) {
-    auto act = current_trajectory(a);
-    for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.3f * std::sin(1.7f * i + k);  // off the data
-    // b's step split as Env::step does, to see the frame it starts on.
-    float query[feature::kDims];
-    StepInfo ib;
-    REQUIRE(b.begin_step(act.data(), query, ib));
-    b.start_step(b.search_index()->search(query), ib);
-    const float* t = b.matcher().current_feature() + feature::kTrajectoryBegin;
-    std::vector<float> clamped(ActionLayout::kSize);
-    REQUIRE(sanitize_action(env_database(), act.data(), clamped.data()));
-    double gap = 0.0, rate = 0.0;
-    for (int k = 0; k < ActionLayout::kSize; ++k) {
-      gap += (clamped[k] - t[k]) * (clamped[k] - t[k]);
-      if (!previous.empty()) rate += (clamped[k] - previous[k]) * (clamped[k] - previous[k]);
-    }
-    while (!b.play_frame(ib)) {}
-    const StepInfo ia = a.step(act.data());  // the same frames: the terms change the reward only
-    REQUIRE(a.matcher().frame() == b.matcher().frame());
-    CHECK(gap > 0.0);
-    CHECK(ib.reward == Approx(ia.reward - 0.5 * gap / 12 - 0.25 * rate / 12).margin(1e-5));
-    previous = clamped;
-  }
-  PlaneEnvConfig bad;
-  bad.query_gap_penalty = -1.0f;
-  CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("query_gap_penalty"));
 }
 
 TEST_CASE("success: inside success_radius ends the episode with the bonus", "[env][plane]") {
