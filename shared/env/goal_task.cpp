@@ -88,6 +88,12 @@ void GoalTask::start_episode(std::mt19937_64& g, float goal_area, float goal_min
   t_ = 0;
 }
 
+void GoalTask::start_episode_here(const Vec3& world_goal) {
+  if (!world_goal.allFinite()) throw std::invalid_argument(std::string(task_) + ": the goal must be finite");
+  goal_ = Vec3(world_goal.x(), 0.0f, world_goal.z());  // on the ground, as sample_goal draws it
+  t_ = 0;
+}
+
 void GoalTask::observe_character_and_goal(float* obs, float goal_obs_scale) const {
   const float* c = matcher_.current_feature();
   for (int i = 0; i < feature::kCharacterDims; ++i) obs[i] = c[feature::kCharacterBegin + i];

@@ -48,6 +48,8 @@ class GoalTask : public Env {
   GoalTask(const Database& db, const SearchIndex& index, MatcherConfig matcher, float step_seconds, const char* task);
   // A new episode: a random start frame and heading at the origin, a goal in the goal_area square.
   void start_episode(std::mt19937_64& g, float goal_area, float goal_min_distance);
+  // A new episode from where the character stands (its pose and root kept), towards world_goal.
+  void start_episode_here(const Vec3& world_goal);
   // obs[0..17): c of the frame playing, then the goal in the root frame * goal_obs_scale.
   void observe_character_and_goal(float* obs, float goal_obs_scale) const;
   // The step's last frame has played: counts the step, adds exp(-|g|) to info.reward (nothing for a

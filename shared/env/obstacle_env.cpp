@@ -81,36 +81,52 @@ void ObstacleEnv::set_level(int level) {
 }
 
 ObstacleEnv::ObstacleEnv(const ObstacleEnv& o)
-    : GoalTask(o), config_(o.config_), obstacles_(o.obstacles_), predicted_planes_(o.predicted_planes_),
+    : GoalTask(o), config_(o.config_), centre_(o.centre_), obstacles_(o.obstacles_), predicted_planes_(o.predicted_planes_),
       pending_hits_(o.pending_hits_) {
   rebuild_hash();
 }
 
 void ObstacleEnv::rebuild_hash() {
-  hash_.build(obstacles_, config_.field.arena, config_.hash_cell);
+  hash_.build(obstacles_, config_.field.arena, config_.hash_cell, centre_);
   const std::vector<float>& times = config_.sensor.lookahead;
   if (!predicted_planes_) return;
   future_.resize(times.size());
   future_hash_.resize(times.size());
   for (size_t j = 0; j < times.size(); ++j) {
     future_[j] = obstacles_;
-    move_obstacles(future_[j], config_.field.arena, times[j]);
-    future_hash_[j].build(future_[j], config_.field.arena, config_.hash_cell);
+    move_obstacles(future_[j], config_.field.arena, times[j], centre_);
+    future_hash_[j].build(future_[j], config_.field.arena, config_.hash_cell, centre_);
   }
 }
 
 void ObstacleEnv::reset(std::mt19937_64& g) {
   const CurriculumLevel lv = curriculum_level(config_.level);
   start_episode(g, lv.goal_area, config_.goal_min_distance);
-  obstacles_ = spawn_obstacles(config_.field, lv.speed_factor, Vec2::Zero(), ground(goal_), g);
+  centre_ = Vec2::Zero();
+  obstacles_ = spawn_obstacles(config_.field, lv.speed_factor, centre_, ground(goal_), g);
+  rebuild_hash();
+}
+
+void ObstacleEnv::continue_episode(std::mt19937_64& g) {
+  const CurriculumLevel lv = curriculum_level(config_.level);
+  // sample_goal's square is centred on the origin: around the root it is where reset would put it.
+  continue_episode(g, matcher_.root_position() + sample_goal(lv.goal_area, config_.goal_min_distance, g));
+}
+
+void ObstacleEnv::continue_episode(std::mt19937_64& g, const Vec3& world_goal) {
+  const CurriculumLevel lv = curriculum_level(config_.level);
+  start_episode_here(world_goal);
+  centre_ = ground(matcher_.root_position());
+  // The start clearance keeps the character out of every disc, as at reset.
+  obstacles_ = spawn_obstacles(config_.field, lv.speed_factor, centre_, ground(goal_), g);
   rebuild_hash();
 }
 
 void ObstacleEnv::set_scene(std::vector<Obstacle> obstacles, const Vec3& world_goal) {
   const float lim = 0.5f * config_.field.arena;
   for (const Obstacle& o : obstacles)
-    if (!(o.radius > 0.0f) || !(std::abs(o.position.x()) <= lim - o.radius) ||
-        !(std::abs(o.position.y()) <= lim - o.radius) || !o.velocity.allFinite())
+    if (!(o.radius > 0.0f) || !(std::abs(o.position.x() - centre_.x()) <= lim - o.radius) ||
+        !(std::abs(o.position.y() - centre_.y()) <= lim - o.radius) || !o.velocity.allFinite())
       throw std::invalid_argument("ObstacleEnv::set_scene: every obstacle must be a finite disc inside the arena");
   obstacles_ = std::move(obstacles);
   goal_ = world_goal;
@@ -135,19 +151,26 @@ void ObstacleEnv::drop_predicted_planes() {
   future_hash_.clear();
 }
 
+ObstacleEnv::SensorFrame ObstacleEnv::sensor_frame() const {
+  const Vec3 f = matcher_.root_rotation() * Vec3(0.0f, 0.0f, 1.0f);
+  const Vec3 l = matcher_.root_rotation() * Vec3(1.0f, 0.0f, 0.0f);
+  SensorFrame s;
+  s.root = ground(matcher_.root_position());
+  s.forward = Vec2(f.x(), f.z()).normalized();
+  s.left = Vec2(l.x(), l.z()).normalized();
+  return s;
+}
+
 void ObstacleEnv::sense(float* out) const {
   if (!predicted_planes_ && !config_.sensor.lookahead.empty())
     throw std::logic_error("ObstacleEnv: observed after drop_predicted_planes");
-  const Vec3 f = matcher_.root_rotation() * Vec3(0.0f, 0.0f, 1.0f);
-  const Vec3 l = matcher_.root_rotation() * Vec3(1.0f, 0.0f, 0.0f);
-  const Vec2 root = ground(matcher_.root_position()), forward = Vec2(f.x(), f.z()).normalized(),
-             left = Vec2(l.x(), l.z()).normalized();
+  const SensorFrame s = sensor_frame();
   // Now, then the predicted planes: the same grid (in the root frame now) over the moved obstacles.
   const int n = config_.sensor.cells * config_.sensor.cells;
-  sense_occupancy(config_.sensor, hash_, root, forward, left, out, scratch_);
+  sense_occupancy(config_.sensor, hash_, s.root, s.forward, s.left, out, scratch_);
   float* plane = out + n;
   for (size_t j = 0; j < future_hash_.size(); ++j, plane += n)
-    sense_occupancy(config_.sensor, future_hash_[j], root, forward, left, plane, scratch_);
+    sense_occupancy(config_.sensor, future_hash_[j], s.root, s.forward, s.left, plane, scratch_);
 }
 
 void ObstacleEnv::observe(float* obs) const {
@@ -170,7 +193,7 @@ void ObstacleEnv::start_step(const SearchResult& result, StepInfo& info) {
 // Frame by frame, so a collision in the middle of the step is not missed.
 bool ObstacleEnv::play_frame(StepInfo& info) {
   const float dt = frames_.next();
-  move_obstacles(obstacles_, config_.field.arena, dt);
+  move_obstacles(obstacles_, config_.field.arena, dt, centre_);
   matcher_.advance(dt);
   info.collision = colliding();
   if (!frames_.done() && !info.collision) return false;

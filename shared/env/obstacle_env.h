@@ -38,7 +38,9 @@ ObservationLayout obstacle_observation_layout(const ObstacleEnvConfig& c);
 // are when the action is given) lie inside an obstacle. Success (|g| < success_radius, not
 // colliding) adds success_bonus and ends; timeout at max_steps. A rejected action earns 0.
 // Reset: as the plane task (goal in the level's goal area), then the obstacles, clear of
-// start and goal, with speeds times the level's factor.
+// start and goal, with speeds times the level's factor, in the arena centred on the start (the origin).
+// continue_episode (the page): a new episode from where the character stands, by reset's rules
+// around its root instead of the origin; training and evaluation always reset.
 class ObstacleEnv : public GoalTask {
  public:
   ObstacleEnv(const Database& db, const SearchIndex& index, ObstacleEnvConfig config = {});
@@ -47,6 +49,12 @@ class ObstacleEnv : public GoalTask {
   ObstacleEnv(const ObstacleEnv& other);
   ObstacleEnv& operator=(const ObstacleEnv&) = delete;
   void reset(std::mt19937_64& rng) override;
+  // A new episode that keeps the character's pose and root (the matcher is not reset): the arena is
+  // recentred on the root, the goal drawn as reset draws it but around the root (or the one given),
+  // and a new field spawned as reset spawns it (clear of the root and the goal, the level's speeds).
+  // Call between steps (the page calls it when a step has ended).
+  void continue_episode(std::mt19937_64& rng);
+  void continue_episode(std::mt19937_64& rng, const Vec3& world_goal);
   void observe(float* obs) const override;
   bool begin_step(const float* action, float* query27, StepInfo& info) override;
   void start_step(const SearchResult& result, StepInfo& info) override;
@@ -55,13 +63,21 @@ class ObstacleEnv : public GoalTask {
 
   void set_level(int level);  // applies from the next reset
   int level() const { return config_.level; }
-  // Hand-built scenes (tests, the page): replaces obstacles and goal now.
+  // Hand-built scenes (tests, the page): replaces obstacles and goal now (the discs inside the arena).
   void set_scene(std::vector<Obstacle> obstacles, const Vec3& world_goal);
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  // Centre (x, z) of the arena whose walls the discs bounce off: the episode's start.
+  const Vec2& arena_centre() const { return centre_; }
   bool colliding() const;  // the character disc overlaps an obstacle now
   // Trajectory positions of a (normalized) action inside obstacles now (clamped like a step).
   int count_hits(const float* action12) const;
   void sense(float* out) const;  // the sensor slice alone
+  // The frame the sensor's grid is laid in: the root on the ground and its local +Z (forward) and
+  // +X (left) as unit world (x, z) directions (what a view needs to draw the cells where they were sensed).
+  struct SensorFrame {
+    Vec2 root = Vec2::Zero(), forward = Vec2(0.0f, 1.0f), left = Vec2(1.0f, 0.0f);
+  };
+  SensorFrame sensor_frame() const;
   // Stops keeping the predicted obstacles of sensor.lookahead (a world that is stepped but never
   // observed, like the planner's copies, saves that work); observe/sense then throw.
   void drop_predicted_planes();
@@ -71,6 +87,7 @@ class ObstacleEnv : public GoalTask {
   void rebuild_hash();
 
   ObstacleEnvConfig config_;
+  Vec2 centre_ = Vec2::Zero();  // of the arena
   std::vector<Obstacle> obstacles_;
   ObstacleHash hash_;
   // sensor.lookahead: the obstacles moved on by each lookahead time, and their hashes.

@@ -41,7 +41,7 @@ std::vector<Obstacle> spawn_obstacles(const ObstacleFieldConfig& c, float speed_
       // the order the native builds always drew in.
       const float y = rng::uniform(g, -lim, lim);
       const float x = rng::uniform(g, -lim, lim);
-      o.position = Vec2(x, y);
+      o.position = start + Vec2(x, y);
     } while ((o.position - start).norm() < o.radius + c.start_clearance ||
              (o.position - goal).norm() < o.radius + c.goal_clearance);
     // Overlaps between obstacles are allowed: they drift through each other.
@@ -53,21 +53,23 @@ std::vector<Obstacle> spawn_obstacles(const ObstacleFieldConfig& c, float speed_
   return out;
 }
 
-void move_obstacles(std::vector<Obstacle>& obstacles, float arena, float dt) {
+void move_obstacles(std::vector<Obstacle>& obstacles, float arena, float dt, const Vec2& centre) {
   const float half = 0.5f * arena;
   for (Obstacle& o : obstacles) {
     o.position += o.velocity * dt;
     const float lim = half - o.radius;
     for (int a = 0; a < 2; ++a) {
+      // The walls of this axis (centre 0: exactly +-lim, as before the arena could move).
+      const float hi = centre[a] + lim, lo = centre[a] - lim;
       // Mirror the overshoot back inside and flip that velocity component (elastic wall).
-      if (o.position[a] > lim) {
-        o.position[a] = 2.0f * lim - o.position[a];
+      if (o.position[a] > hi) {
+        o.position[a] = 2.0f * hi - o.position[a];
         o.velocity[a] = -std::abs(o.velocity[a]);
-      } else if (o.position[a] < -lim) {
-        o.position[a] = -2.0f * lim - o.position[a];
+      } else if (o.position[a] < lo) {
+        o.position[a] = 2.0f * lo - o.position[a];
         o.velocity[a] = std::abs(o.velocity[a]);
       }
-      o.position[a] = std::min(lim, std::max(-lim, o.position[a]));  // very large dt
+      o.position[a] = std::min(hi, std::max(lo, o.position[a]));  // very large dt
     }
   }
 }

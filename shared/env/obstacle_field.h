@@ -30,12 +30,14 @@ struct ObstacleFieldConfig {
 
 void validate(const ObstacleFieldConfig& c);  // throws std::invalid_argument with the reason
 
-// `count` discs inside the arena, clear of start and goal. Throws if they cannot be placed.
+// `count` discs inside the arena centred on `start`, clear of start and goal. Throws if they cannot
+// be placed.
 std::vector<Obstacle> spawn_obstacles(const ObstacleFieldConfig& c, float speed_factor, const Vec2& start,
                                       const Vec2& goal, std::mt19937_64& rng);
 
-// Moves every disc by velocity * dt and reflects it off the arena walls (the disc stays inside).
-void move_obstacles(std::vector<Obstacle>& obstacles, float arena, float dt);
+// Moves every disc by velocity * dt and reflects it off the walls of the arena centred on `centre`
+// (the disc stays inside).
+void move_obstacles(std::vector<Obstacle>& obstacles, float arena, float dt, const Vec2& centre = Vec2::Zero());
 
 // Brute-force queries (100 discs: cheaper than a hash rebuild for a single test).
 bool disc_overlaps_any(const std::vector<Obstacle>& obstacles, const Vec2& p, float radius);

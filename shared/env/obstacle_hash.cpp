@@ -7,14 +7,16 @@
 
 namespace mmrl {
 
-int ObstacleHash::cell_coord(float v) const {
-  const int c = static_cast<int>(std::floor((v + half_) * inv_cell_));
+int ObstacleHash::cell_coord(float v, int axis) const {
+  const int c = static_cast<int>(std::floor((v - centre_[axis] + half_) * inv_cell_));
   return std::min(side_ - 1, std::max(0, c));
 }
 
-void ObstacleHash::build(const std::vector<Obstacle>& obstacles, float arena, float cell) {
+void ObstacleHash::build(const std::vector<Obstacle>& obstacles, float arena, float cell, const Vec2& centre) {
   if (!(arena > 0.0f) || !(cell > 0.0f)) throw std::invalid_argument("ObstacleHash: arena and cell must be > 0");
+  if (!centre.allFinite()) throw std::invalid_argument("ObstacleHash: the arena's centre must be finite");
   obstacles_ = &obstacles;
+  centre_ = centre;
   half_ = 0.5f * arena;
   cell_ = cell;
   inv_cell_ = 1.0f / cell;
@@ -22,8 +24,8 @@ void ObstacleHash::build(const std::vector<Obstacle>& obstacles, float arena, fl
   starts_.assign(static_cast<size_t>(side_) * side_ + 1, 0);
   // Two passes: count per cell, then fill (no per-cell vectors to allocate).
   auto for_cells = [&](const Obstacle& o, auto fn) {
-    const int x0 = cell_coord(o.position.x() - o.radius), x1 = cell_coord(o.position.x() + o.radius);
-    const int z0 = cell_coord(o.position.y() - o.radius), z1 = cell_coord(o.position.y() + o.radius);
+    const int x0 = cell_coord(o.position.x() - o.radius, 0), x1 = cell_coord(o.position.x() + o.radius, 0);
+    const int z0 = cell_coord(o.position.y() - o.radius, 1), z1 = cell_coord(o.position.y() + o.radius, 1);
     for (int z = z0; z <= z1; ++z)
       for (int x = x0; x <= x1; ++x) fn(z * side_ + x);
   };
@@ -46,8 +48,8 @@ void ObstacleHash::query_disc(const Vec2& center, float radius, std::vector<int>
     query_ = 1;
   }
   // Obstacles stay inside the arena, so a query box outside it is clamped to the border cells.
-  const int x0 = cell_coord(center.x() - radius), x1 = cell_coord(center.x() + radius);
-  const int z0 = cell_coord(center.y() - radius), z1 = cell_coord(center.y() + radius);
+  const int x0 = cell_coord(center.x() - radius, 0), x1 = cell_coord(center.x() + radius, 0);
+  const int z0 = cell_coord(center.y() - radius, 1), z1 = cell_coord(center.y() + radius, 1);
   for (int z = z0; z <= z1; ++z)
     for (int x = x0; x <= x1; ++x) {
       const int c = z * side_ + x;
@@ -63,8 +65,9 @@ void ObstacleHash::query_disc(const Vec2& center, float radius, std::vector<int>
 
 bool ObstacleHash::point_inside(const Vec2& p) const {
   if (!obstacles_) throw std::logic_error("ObstacleHash: query before build");
-  if (std::abs(p.x()) > half_ || std::abs(p.y()) > half_) return false;  // nothing outside the arena
-  const int c = cell_coord(p.y()) * side_ + cell_coord(p.x());
+  // Nothing outside the arena.
+  if (std::abs(p.x() - centre_.x()) > half_ || std::abs(p.y() - centre_.y()) > half_) return false;
+  const int c = cell_coord(p.y(), 1) * side_ + cell_coord(p.x(), 0);
   const std::vector<Obstacle>& obs = *obstacles_;
   for (int k = starts_[c]; k < starts_[c + 1]; ++k) {
     const Obstacle& o = obs[items_[k]];

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "shared/env/obstacle_hash.h"
@@ -84,4 +85,44 @@ TEST_CASE("hash queries agree with brute force", "[env][obstacles]") {
     CHECK((found.empty() != disc_overlaps_any(obs, p, 0.7f)));
   }
   CHECK(inside > 100);  // the test saw occupied points, not only free ones
+}
+
+TEST_CASE("an arena off the origin: spawn around its centre, bounce off its walls, hash agrees with brute force",
+          "[env][obstacles]") {
+  ObstacleFieldConfig c;
+  c.max_speed = 3.0f;
+  const Vec2 centre(5.5f, -3.25f), goal = centre + Vec2(2.0f, 1.0f);
+  std::mt19937_64 rng(12);
+  auto obs = spawn_obstacles(c, 1.0f, centre, goal, rng);
+  REQUIRE(obs.size() == static_cast<size_t>(c.count));
+  const float half = 0.5f * c.arena;
+  for (const Obstacle& o : obs) {
+    CHECK(std::abs(o.position.x() - centre.x()) <= half - o.radius);
+    CHECK(std::abs(o.position.y() - centre.y()) <= half - o.radius);
+    CHECK((o.position - centre).norm() >= o.radius + c.start_clearance);
+  }
+  for (int k = 0; k < 2000; ++k) move_obstacles(obs, c.arena, 1.0f / 60.0f, centre);
+  bool beyond_origin_walls = false;  // a disc where an origin-centred arena would not let it be
+  for (const Obstacle& o : obs) {
+    CHECK(std::abs(o.position.x() - centre.x()) <= half - o.radius + 1e-4f);
+    CHECK(std::abs(o.position.y() - centre.y()) <= half - o.radius + 1e-4f);
+    beyond_origin_walls |= std::abs(o.position.x()) > half - o.radius || std::abs(o.position.y()) > half - o.radius;
+  }
+  CHECK(beyond_origin_walls);
+  ObstacleHash hash;
+  hash.build(obs, c.arena, 1.2f, centre);
+  std::uniform_real_distribution<float> u(-9.0f, 9.0f);  // also outside the arena
+  std::vector<int> found;
+  int inside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 p = centre + Vec2(u(rng), u(rng));
+    const bool brute = disc_overlaps_any(obs, p, 0.0f);
+    CHECK(hash.point_inside(p) == brute);
+    inside += brute;
+    hash.query_disc(p, 0.7f, found);
+    int brute_near = 0;
+    for (const Obstacle& o : obs) brute_near += (o.position - p).norm() < o.radius + 0.7f;
+    CHECK(static_cast<int>(found.size()) == brute_near);
+  }
+  CHECK(inside > 100);
 }
