@@ -31,6 +31,10 @@ Character& get(const CharacterHandle& h) {
 }
 
 void reset(const CharacterHandle& h, double seed) { guard([&] { get(h).reset(seed_from_js(seed)); }); }
+void continue_episode(const CharacterHandle& h, double seed) { guard([&] { get(h).continue_episode(seed_from_js(seed)); }); }
+void continue_episode_to(const CharacterHandle& h, double seed, float x, float z) {
+  guard([&] { get(h).continue_episode(seed_from_js(seed), x, z); });
+}
 void set_goal(const CharacterHandle& h, float x, float z) { guard([&] { get(h).set_goal(x, z); }); }
 int observation_size(const CharacterHandle& h) { return guard([&] { return get(h).observation_layout().size(); }); }
 std::string observation_layout(const CharacterHandle& h) {
@@ -234,6 +238,46 @@ val obstacles(const CharacterHandle& h) {
     return view_of(o.data(), o.size());
   });
 }
+// The observation the step playing started from (a copy; empty before the episode's first act).
+val step_observation(const CharacterHandle& h) {
+  return guard([&] {
+    const auto& o = get(h).step_observation();
+    return float32_copy(o.data(), o.size());
+  });
+}
+
+val xz(const Vec2& v) { return float32_copy(v.data(), 2); }
+
+// What the policy senses this step: {planes: Float32Array(planes * cells * cells), the observation's sensor
+// slice, plane 0 now then one per lookahead time; cells, cellSize, forwardOffset, lookahead (s), and the
+// root frame the grid lies in: root, forward, left (world x, z)}; null before the episode's first act and
+// in the plane task.
+val step_sensor(const CharacterHandle& h) {
+  return guard([&] {
+    const Character& ch = get(h);
+    const SensorConfig* c = ch.sensor_config();
+    const auto& o = ch.step_observation();
+    if (!c || o.empty()) return val::null();
+    int begin = -1;
+    for (const auto& slice : ch.observation_layout().slices)
+      if (slice.name == "sensor") begin = slice.begin;
+    if (begin < 0 || begin + c->size() > static_cast<int>(o.size()))
+      throw std::logic_error("stepSensor: the observation has no sensor slice");
+    val out = val::object();
+    out.set("planes", float32_copy(o.data() + begin, c->size()));
+    out.set("cells", c->cells);
+    out.set("cellSize", c->cell_size);
+    out.set("forwardOffset", c->forward_offset);
+    out.set("lookahead", float32_copy(c->lookahead.data(), c->lookahead.size()));
+    const ObstacleEnv::SensorFrame& f = ch.step_sensor_frame();
+    out.set("root", xz(f.root));
+    out.set("forward", xz(f.forward));
+    out.set("left", xz(f.left));
+    out.set("offset", begin);
+    return out;
+  });
+}
+
 void set_level(const CharacterHandle& h, int level) { guard([&] { get(h).set_level(level); }); }
 double last_search_micros(const CharacterHandle& h) { return guard([&] { return get(h).last_search_micros(); }); }
 std::string mode(const CharacterHandle& h) { return guard([&] { return get(h).mode(); }); }
@@ -247,6 +291,10 @@ EMSCRIPTEN_BINDINGS(mmrl_character) {
   class_<CharacterHandle>("Character")
       .constructor(&make)
       .function("reset", &reset)
+      .function("continueEpisode", &continue_episode)
+      .function("continueEpisodeTo", &continue_episode_to)
+      .function("stepObservation", &step_observation)
+      .function("stepSensor", &step_sensor)
       .function("setGoal", &set_goal)
       .function("observationSize", &observation_size)
       .function("observationLayout", &observation_layout)

@@ -39,14 +39,43 @@ Character::Character(std::shared_ptr<const Database> db, std::shared_ptr<const S
 void Character::reset(uint64_t seed) {
   std::mt19937_64 rng(seed);
   env_->reset(rng);
+  start_episode_state(seed);
+  display_.reset();
+  display_.update(matcher(), 0.0f);
+  start_run();
+}
+
+void Character::start_episode_state(uint64_t seed) {
   stepping_ = false;
   step_ = last_ = StepInfo{};
   steps_ = 0;
   last_search_us_ = last_lookahead_us_ = 0.0;
   proposal_rng_.seed(seed ^ 0x9e3779b97f4a7c15ull);
   has_query_ = false;
-  display_.reset();
-  display_.update(matcher(), 0.0f);
+  obs_fresh_ = false;
+  step_obs_.clear();
+  step_frame_ = ObstacleEnv::SensorFrame{};
+}
+
+void Character::continue_episode(uint64_t seed) { continue_with(seed, nullptr); }
+
+void Character::continue_episode(uint64_t seed, float goal_x, float goal_z) {
+  if (!std::isfinite(goal_x) || !std::isfinite(goal_z))
+    throw std::invalid_argument("continueEpisodeTo: x and z must be finite");
+  const Vec3 goal(goal_x, 0.0f, goal_z);
+  continue_with(seed, &goal);
+}
+
+// The pose plays on: the matcher and the pose shown (its planted feet) are not reset.
+void Character::continue_with(uint64_t seed, const Vec3* goal) {
+  if (!obstacle_) throw std::invalid_argument("continueEpisode: only the obstacle task continues from where the character stands");
+  if (stepping_) throw std::logic_error("continueEpisode: a step is playing (play its frames first)");
+  std::mt19937_64 rng(seed);
+  if (goal)
+    obstacle_->continue_episode(rng, *goal);
+  else
+    obstacle_->continue_episode(rng);
+  start_episode_state(seed);
   start_run();
 }
 
@@ -65,6 +94,7 @@ void Character::set_goal(float x, float z) {
   const Vec3 goal(x, 0.0f, z);
   if (plane_) plane_->set_goal(goal);
   if (obstacle_) obstacle_->set_goal(goal);
+  obs_fresh_ = false;
   start_run();
 }
 
@@ -73,6 +103,7 @@ const std::vector<float>& Character::observe() {
     click_.observe(*plane_, obs_.data());
   else
     env_->observe(obs_.data());
+  obs_fresh_ = true;
   return obs_;
 }
 
@@ -92,6 +123,12 @@ std::string Character::quality_json() const {
 Character::ActResult Character::act(const float* action12) {
   if (stepping_) throw std::logic_error("act: the step before is still playing (play its frames first)");
   ActResult r;
+  if (obstacle_) {
+    // What the policy was fed for this step (observe() since the last frame), else the same observation now.
+    if (!obs_fresh_) observe();
+    step_obs_ = obs_;
+    step_frame_ = obstacle_->sensor_frame();
+  }
   float query[feature::kDims];
   SearchResult s;
   if (env_->begin_step(action12, query, step_)) {
@@ -112,6 +149,7 @@ Character::ActResult Character::act(const float* action12) {
 bool Character::play_frame() {
   if (!stepping_) throw std::logic_error("playFrame: no step is playing (act first)");
   const bool over = env_->play_frame(step_);
+  obs_fresh_ = false;
   display_.update(matcher(), frame_seconds());
   // A run is measured for its first kQualitySeconds (a page left alone must not grow without bound).
   if (tracker_.run().seconds < kQualitySeconds) {

@@ -37,6 +37,11 @@ class Character {
             uint64_t seed);
 
   void reset(uint64_t seed);  // a new episode of the env, drawn from `seed`
+  // Obstacle task: a new episode from where the character stands (ObstacleEnv::continue_episode:
+  // pose and root kept, the discs laid out around it, the goal drawn around it or the one given),
+  // drawn from `seed`. Throws in the plane task and while a step is playing.
+  void continue_episode(uint64_t seed);
+  void continue_episode(uint64_t seed, float goal_x, float goal_z);
   void set_goal(float x, float z);  // a new target: a new run of the quality meter and arrival tracker
   const ObservationLayout& observation_layout() const { return env_->observation_layout(); }
   // The policy's input: the env's observation, in the plane task with a far goal presented as
@@ -95,12 +100,20 @@ class Character {
   float goal_distance() const;  // m, on the ground
   Vec3 goal() const;
   const std::vector<float>& obstacles();  // n*3: x, z, radius (empty in the plane task)
+  // Obstacle task: the observation the step playing (or the last one) started from, the very numbers
+  // observe() gave the policy for it, and the root frame its sensor planes are laid in. Empty before
+  // the episode's first act() and in the plane task.
+  const std::vector<float>& step_observation() const { return step_obs_; }
+  const ObstacleEnv::SensorFrame& step_sensor_frame() const { return step_frame_; }
+  const SensorConfig* sensor_config() const { return obstacle_ ? &obstacle_->config().sensor : nullptr; }
   void set_level(int level);  // obstacle task: curriculum level, applies from the next reset
   double last_search_micros() const { return last_search_us_; }
   const std::string& mode() const { return mode_; }
 
  private:
   void start_run();
+  void start_episode_state(uint64_t seed);  // what every new episode starts from (steps, timers, search samples)
+  void continue_with(uint64_t seed, const Vec3* goal);
 
   std::shared_ptr<const Database> db_;
   std::shared_ptr<const SearchIndex> index_;
@@ -109,6 +122,9 @@ class Character {
   PlaneEnv* plane_ = nullptr;
   ObstacleEnv* obstacle_ = nullptr;
   std::vector<float> obs_, obstacles_;
+  bool obs_fresh_ = false;  // obs_ is the observation of the env as it is now
+  std::vector<float> step_obs_;
+  ObstacleEnv::SensorFrame step_frame_;
   StepInfo step_, last_;
   bool stepping_ = false;
   int steps_ = 0;

@@ -1,11 +1,13 @@
 // Page start-up and the frame loop. Query parameters (also the page's shareable state, kept in the URL):
 // policy, obstaclesPolicy, db, wasm (URLs), dataset (default|cmu), speed, seed, mode, controller, crowd
-// (size), footLock (0|1), clicks (targets set, frame:x:z,...), search (0|1).
+// (size), footLock (0|1), clicks (targets set, frame:x:z,...), search (0|1), sensor (0|1: the obstacle
+// policy's sensor overlay, off by default).
 import * as THREE from 'three';
 import GUI from 'lil-gui';
 import { createScene } from './scene.js';
 import { MannequinCrowd, buildMannequinGeometry, restPositions } from './mannequin.js';
 import { createTargetMarker, createTrajectoryOverlay, createObstacleView, createCrowdTargets } from './overlays.js';
+import { createSensorOverlay } from './sensor_overlay.js';
 import { loadPolicy, configure as prepareRuntime, runtimeSettings } from './policy.js';
 import { CrowdWorker } from './crowd_client.js';
 import { World } from './world.js';
@@ -24,6 +26,7 @@ const trajectory = createTrajectoryOverlay(view.scene);
 // The policy's own trajectory, shown when the run-time search played one of its samples instead.
 const declined = createTrajectoryOverlay(view.scene, { colors: [0xd04a4a, 0xd04a4a, 0xd04a4a], line: 0xa03030 });
 const obstacleView = createObstacleView(view.scene);
+const sensorView = createSensorOverlay(view.scene);  // what the obstacle policy senses (panel, sensor=1)
 const small = () => Math.min(window.innerWidth, window.innerHeight) < 560;
 let M = null, manifest = null, world = null, gui = null, contextLost = false;
 let crowdColors = [];
@@ -44,6 +47,7 @@ const settings = {
   get avoidance() { return world.avoidance; }, set avoidance(on) { world.setAvoidance(on); },
   get dataset() { return data.name; }, set dataset(d) { switchDataset(d); },
   speed: Number(params.get('speed') || 1), overlays: true, paused: false, inspector: false, scrub: 0,
+  sensor: params.get('sensor') === '1',
   stepFrame: () => stepOnce('frame'), stepRl: () => stepOnce('rl'),
 };
 const hook = { ready: false, errors: ui.errors, timings: {} };
@@ -207,6 +211,7 @@ async function applyModeNow(mode, initial = false, controller = world.controller
   drawn.crowd = null;
   marker.group.visible = !crowd;
   obstacleView.clear();
+  sensorView.hide();
   timeline.clear();
   clicks.length = 0;
   // The obstacle and crowd modes look from higher up, so the discs and people do not hide each other.
@@ -275,7 +280,8 @@ function buildGui() {
   modeControls.crowd.push(gui.add(settings, 'avoidance').name('avoid each other'));
   modeControls.obstacles.push(
     gui.add(settings, 'level', 0, 10, 1).name('obstacle level'),
-    gui.add(settings, 'search').name('look-ahead search'));
+    gui.add(settings, 'search').name('look-ahead search'),
+    gui.add(settings, 'sensor').name('policy sensor').onChange(() => { saveUrl(); draw(0); }));
   if (small()) gui.close();  // a phone: the panel is a title bar until tapped
   refreshPanel();
 }
@@ -321,6 +327,7 @@ function saveUrl() {
   set('seed', world.seed, 1); set('mode', world.mode, 'plane'); set('controller', world.controller, 'rl');
   set('dataset', data.name, 'default'); set('footLock', world.footLock ? 1 : 0, 1);
   set('clicks', clicks.map((c) => c.join(':')).join(','), '');
+  set('sensor', settings.sensor ? 1 : 0, 0);
   history.replaceState(null, '', `${location.pathname}?${q.toString()}`.replace(/\?$/, ''));
 }
 
@@ -415,16 +422,20 @@ function draw(dt) {
     if (drawn.crowd !== c || drawn.goals !== c.goalsVersion) crowdTargets.setPositions(c.goals(), Math.min(world.count(), crowdView.capacity));
     Object.assign(drawn, { crowd: c, version: c.version, goals: c.goalsVersion });
     trajectory.group.visible = declined.group.visible = false;
+    sensorView.hide();
   } else {
     const a0 = world.agents[0];
     person.setSkins(timeline.isLive() ? a0.ch.skin() : timeline.skin());
     const root = world.rootPosition(0);
     marker.group.position.set(a0.target[0], 0, a0.target[1]); marker.tick(dt);
-    trajectory.group.visible = settings.overlays && timeline.isLive();
+    trajectory.group.visible = settings.overlays && timeline.isLive() && !!a0.traj;  // none yet this episode
     if (trajectory.group.visible) trajectory.set(a0.traj, root);
     declined.group.visible = trajectory.group.visible && !!a0.proposal;
     if (declined.group.visible) declined.set(a0.proposal, root);
     if (world.mode === 'obstacles') obstacleView.set(world.obstacles());
+    // The sensor of the step playing; none at an episode's start until its first step.
+    const sensed = settings.sensor && timeline.isLive() ? world.sensor() : null;
+    if (sensed) sensorView.set(sensed); else sensorView.hide();
     drawInspector(a0);
   }
   for (const ev of world.events.splice(0)) {
@@ -568,6 +579,22 @@ Object.assign(hook, {
   steer: (vx, vz) => steering.set(vx, vz),
   setSearch: (on) => { world.setSearch(on); refreshPanel(); },
   searchStats: () => ({ on: world.searching(), ...world.searchStats, declined: !!world.agents[0].proposal }),
+  // The sensor overlay: switch, what the wasm reports for the step playing, what is drawn, what the policy got.
+  setSensor: (on) => { settings.sensor = !!on; refreshPanel(); saveUrl(); draw(0); },
+  sensorOn: () => settings.sensor,
+  stepSensor: () => {
+    const s = world.sensor();
+    return s && { ...s, planes: Array.from(s.planes), lookahead: Array.from(s.lookahead), root: Array.from(s.root), forward: Array.from(s.forward), left: Array.from(s.left) };
+  },
+  stepObservation: () => Array.from(world.agents[0].ch.stepObservation()),
+  sensorDrawn: () => { const d = sensorView.drawn(); return d && { planes: Array.from(d.planes), centres: Array.from(d.centres), count: d.count }; },
+  policyInput: () => (world.agents[0].policyInput ? Array.from(world.agents[0].policyInput) : null),
+  obstacles: () => Array.from(world.obstacles()),
+  episode: () => world.episode,
+  lastEpisodeEnd: () => world.lastEpisodeEnd,
+  // Which overlays are drawn now (after the last draw): the trajectory, the declined proposal, the sensor, the marker.
+  overlays: () => ({ trajectory: trajectory.group.visible, declined: declined.group.visible, sensor: sensorView.group.visible, marker: [marker.group.position.x, marker.group.position.z] }),
+  drawNow: () => draw(0),
   loseContext: () => { const ext = view.renderer.getContext().getExtension('WEBGL_lose_context'); ext.loseContext(); return ext; },
 });
 

@@ -2,7 +2,10 @@
 // their trajectory queries (RL policy, baseline, or the person's own steering), and the time stepping.
 // Time advances one database frame at a time through the env's own step (Character.act, then
 // Character.playFrame until the step is over), so the page plays exactly what training and
-// evaluation play; the policy runs whenever a step ends. In plane mode a click follows the click rules
+// evaluation play; the policy runs whenever a step ends. In obstacle mode an episode that ends (success,
+// collision, timeout), a click or a new level starts the next one from where the character stands
+// (Character.continueEpisode: pose and root kept, the discs laid out around it) when the step playing
+// ends; the overlays of the old episode go with it. In plane mode a click follows the click rules
 // of the wasm Character (shared/env/click_target.h): the policy observes a far target as training
 // presents goals, and at the target the character comes to rest on either controller until the next
 // click. The crowd is one wasm Crowd (shared/crowd/crowd.h: members are obstacle tasks that sense each
@@ -32,6 +35,7 @@ export class World {
     this.search = { on: true, proposals: 21, std: 0.45 };
     this.searchStats = { steps: 0, sampled: 0, ms: 0, totalMs: 0, worstMs: 0 };  // ms: running mean (HUD)
     this.events = [];  // 'collision' | 'success' | 'timeout', read and cleared by the view
+    this.lastEpisodeEnd = null;  // obstacle mode: { kind, root, frame } of the episode that ended last
     this.counts = { collision: 0, success: 0, timeout: 0 };
     this.scheduled = [];  // [frame, x, z]: targets set at a given simulated frame (replayed links)
     this.setMode('plane');
@@ -65,7 +69,9 @@ export class World {
     if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next reset
     ch.reset(this.seed);
     ch.setFootLock(this.footLock);
-    this.agents.push({ ch, action: new Float32Array(12), traj: new Float32Array(12), target: [0, 0], frame: 0, rejected: false });
+    // traj: the trajectory of the step playing (null: none yet this episode); restart: a new episode
+    // asked for while a step plays ({ target: [x, z] | null }), started when the step ends.
+    this.agents.push({ ch, action: new Float32Array(12), traj: null, proposal: null, policyInput: null, target: [0, 0], frame: 0, rejected: false, restart: null });
     if (mode === 'plane') {
       const r = xyz(ch.rootPosition());
       this.setTarget(r[0] + 0.5, r[2] + 4);
@@ -94,16 +100,28 @@ export class World {
   // The person's stick: desired world velocity (m/s) and facing; facing (0, 0) keeps the facing.
   setSteer(vx, vz, fx = vx, fz = vz) { Object.assign(this.steer, { vx, vz, fx, fz }); }
 
-  // A new level starts a new episode at once (the env applies a level from its next reset), so what
-  // the panel says is what is on screen.
+  // A new level starts a new episode (the env applies a level from its next episode) when the step
+  // playing ends, so what the panel says is what is on screen within 0.2 s.
   setLevel(level) {
     if (this.mode === 'obstacles') this.agents[0].ch.setLevel(level);  // throws outside 0..10: level kept
     this.level = level;
-    if (this.mode === 'obstacles') this._newEpisode(this.agents[0]);
+    if (this.mode === 'obstacles') this._restart(this.agents[0], null);
   }
+  // A new episode now if no step plays, else when it ends (an episode starts between steps).
+  _restart(a, target) {
+    a.restart = { target: target ?? a.restart?.target ?? null };
+    if (!a.ch.stepping()) this._newEpisode(a);
+  }
+  // The next episode continues from where the character stands: the env keeps its pose and root and
+  // lays the discs out around it (towards the clicked target, if there is one). The old episode's
+  // overlays go: its trajectory, the declined proposal, the sensor planes (the Character forgets its
+  // step observation), the marker moves to the new goal.
   _newEpisode(a) {
     this.episode++;
-    a.ch.reset(this.seed + 1000 + this.episode);
+    const seed = this.seed + 1000 + this.episode, t = a.restart?.target;
+    a.restart = null;
+    if (t) a.ch.continueEpisodeTo(seed, t[0], t[1]); else a.ch.continueEpisode(seed);
+    a.traj = null; a.proposal = null; a.policyInput = null;
     this._readGoal(a);
   }
   // The obstacle env draws its own goal at every reset: the marker follows it.
@@ -118,8 +136,9 @@ export class World {
       return;
     }
     const a = this.agents[0];
-    a.ch.setGoal(x, z);
     a.target = [x, z];  // the policy sees it when the step playing ends (within 0.2 s)
+    // Obstacle mode: a click is a new episode towards it, from where the character stands.
+    if (this.mode === 'obstacles') this._restart(a, [x, z]); else a.ch.setGoal(x, z);
   }
   // A target to set when simulated frame `frame` starts (a shared link replays its clicks).
   schedule(frame, x, z) { this.scheduled.push([frame, x, z]); this.scheduled.sort((a, b) => a[0] - b[0]); }
@@ -206,14 +225,16 @@ export class World {
 
   async _rlStep(a) {
     const policy = this.policy();
+    a.policyInput = null;
     a.ch.setPolicyController(!!policy);  // only a policy brakes early into its stop (plane_click_rule)
     if (this.mode === 'plane' && this.controller !== 'steer' && a.ch.stopping()) {
       // At the target, or braking before it (shared/env/click_target.h): the arrival query on either
       // controller, until the next click.
       a.action = Float32Array.from(a.ch.arrivalAction());
     } else if (policy) {
-      const obs = a.ch.observe().subarray(0, policy.obsSize);
-      a.action = Float32Array.from(await policy.run(Float32Array.from(obs), 1));
+      const obs = Float32Array.from(a.ch.observe().subarray(0, policy.obsSize));
+      a.policyInput = obs;  // what the policy was fed (the sensor overlay's test compares with it)
+      a.action = Float32Array.from(await policy.run(obs, 1));
       this.policyMs = policy.avgMs; this.policyRuns = policy.runs;
     } else {
       a.action = this._action(a);
@@ -235,15 +256,17 @@ export class World {
     this.searchMicros += (a.ch.lastSearchMicros() - this.searchMicros) * (this.searchMicros ? 0.1 : 1);
   }
 
-  // A step is over: the env says how (Character.lastStep).
+  // A step is over: the env says how (Character.lastStep). The next episode starts now if this one
+  // ended or one was asked for (a click, a level) while the step played.
   _afterStep(a) {
     if (this.mode !== 'obstacles') return;
     const s = a.ch.lastStep();
     if (s.done) {
       const ev = s.collision ? 'collision' : s.success ? 'success' : 'timeout';
       this.events.push(ev); this.counts[ev]++;
-      this._newEpisode(a);
+      this.lastEpisodeEnd = { kind: ev, root: xyz(a.ch.rootPosition()), frame: this.frameCount };
     }
+    if (s.done || a.restart) this._newEpisode(a);
   }
 
   count() { return this.crowd ? this.crowd.size() : 1; }
@@ -267,6 +290,8 @@ export class World {
   }
   skin() { return this.crowd ? this.crowd.skin() : this.agents[0].ch.skin(); }
   obstacles() { return this.mode === 'obstacles' ? Float32Array.from(this.agents[0].ch.obstacles()) : new Float32Array(0); }
+  // Obstacle mode: what the policy senses this step (Character.stepSensor), null before the episode's first step.
+  sensor() { return this.mode === 'obstacles' ? this.agents[0].ch.stepSensor() : null; }
 
   _free() {
     for (const a of this.agents) a.ch.delete();
