@@ -27,7 +27,7 @@ const discsOf = (flat) => Array.from({ length: flat.length / 3 }, (_, i) => ({ x
 // The drawn cells against the wasm's step sensor and the policy's input, and where they lie: the
 // now-plane's full cells on discs, its empty cells off them (the discs have moved one frame since).
 function checkDrawn(s, label) {
-  const { drawn, sensor, input, discs } = s;
+  const { drawn, sensor, input } = s, discs = discsOf(s.discs);
   assert.ok(drawn, `${label}: the overlay is drawn`);
   assert.deepEqual(drawn.planes, sensor.planes, `${label}: the drawn cells are the wasm's sensor planes`);
   if (input) assert.deepEqual(sensor.planes, input.slice(sensor.offset, sensor.offset + sensor.planes.length), `${label}: ... which the policy was fed`);
@@ -80,8 +80,10 @@ test('the sensor overlay draws the planes the policy is fed; off by default, a p
   }
   t.diagnostic(`${steps} steps checked: ${full} full and ${empty} empty now-plane cells where the discs are / are not`);
   assert.ok(steps >= 20 && full > 0 && empty > 0);
-  // Unpaused for a moment, for the screenshot.
+  // Unpaused for a moment and zoomed out a little (the wheel, as a person would), for the screenshot.
   await page.evaluate(() => window.__mmrl.setPaused(false));
+  await page.mouse.move(400, 380);
+  await page.mouse.wheel(0, 300);
   await page.waitForTimeout(1500);
   await page.evaluate(() => window.__mmrl.setPaused(true));
   await page.evaluate(() => window.__mmrl.drawNow());

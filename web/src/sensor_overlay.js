@@ -6,8 +6,8 @@
 // One InstancedMesh for every cell of every plane, opacity per cell from an instanced attribute.
 import * as THREE from 'three';
 
-const PLANE_COLORS = [0xe03a1e, 0xf28c28, 0xe6c229, 0x3f8fe0];  // now, then later and later
-const PLANE_ALPHA = [0.85, 0.5, 0.34, 0.24];
+const PLANE_COLORS = [0xe03a1e, 0xf28c28, 0xe6c229, 0x2f6fe8];  // now, then later and later
+const PLANE_ALPHA = [0.85, 0.55, 0.45, 0.4];
 const GAP = 0.9;  // a cell quad covers 90% of its cell, so the grid reads as cells
 
 const vertexShader = `
