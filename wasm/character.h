@@ -106,7 +106,7 @@ class Character {
   const std::vector<float>& step_observation() const { return step_obs_; }
   const ObstacleEnv::SensorFrame& step_sensor_frame() const { return step_frame_; }
   const SensorConfig* sensor_config() const { return obstacle_ ? &obstacle_->config().sensor : nullptr; }
-  void set_level(int level);  // obstacle task: curriculum level, applies from the next reset
+  void set_level(int level);  // obstacle task: curriculum level, applies from the next reset or continue_episode
   double last_search_micros() const { return last_search_us_; }
   const std::string& mode() const { return mode_; }
 

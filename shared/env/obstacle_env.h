@@ -61,7 +61,7 @@ class ObstacleEnv : public GoalTask {
   bool play_frame(StepInfo& info) override;
   std::string name() const override { return "obstacles"; }
 
-  void set_level(int level);  // applies from the next reset
+  void set_level(int level);  // applies from the next reset or continue_episode
   int level() const { return config_.level; }
   // Hand-built scenes (tests, the page): replaces obstacles and goal now (the discs inside the arena).
   void set_scene(std::vector<Obstacle> obstacles, const Vec3& world_goal);

@@ -66,7 +66,7 @@ export class World {
       return crowd.ready.then(() => { this.frameSeconds = crowd.frameSeconds(); });
     }
     const ch = new this.M.Character(this.db, this.index, this._envOf(mode), this.seed);
-    if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next reset
+    if (mode === 'obstacles') ch.setLevel(this.level);  // a level applies from the next episode
     ch.reset(this.seed);
     ch.setFootLock(this.footLock);
     // traj: the trajectory of the step playing (null: none yet this episode); restart: a new episode
@@ -124,7 +124,7 @@ export class World {
     a.traj = null; a.proposal = null; a.policyInput = null;
     this._readGoal(a);
   }
-  // The obstacle env draws its own goal at every reset: the marker follows it.
+  // The obstacle env draws its own goal for every episode: the marker follows it.
   _readGoal(a) { const g = xyz(a.ch.goal()); a.target = [g[0], g[2]]; }
 
   setTarget(x, z) {
