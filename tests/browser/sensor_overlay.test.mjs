@@ -150,7 +150,7 @@ function checkContinued(at, next, label) {
 test('obstacle mode: each episode starts where the character stands, discs around it, old overlays gone', async (t) => {
   const { page, problems } = await openPage(env);
   await waitReady(page);
-  await obstacleMode(page, 'baseline');  // the obstacle-blind baseline ends episodes soon (mostly collisions)
+  await obstacleMode(page, 'baseline');  // the obstacle-blind baseline ends episodes within seconds
   await page.evaluate(() => window.__mmrl.setSensor(true));
   const kinds = [];
   let farthest = 0;
