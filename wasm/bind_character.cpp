@@ -7,6 +7,7 @@
 #include "shared/pose/skinning.h"
 #include "wasm/character.h"
 #include "wasm/handles.h"
+#include "wasm/inspection.h"
 #include "wasm/js_arrays.h"
 #include "wasm/js_error.h"
 
@@ -138,28 +139,13 @@ val foot_skate(const CharacterHandle& h) {
 }
 void clear_foot_skate(const CharacterHandle& h) { guard([&] { get(h).clear_foot_skate(); }); }
 
-val blocks_of(const BlockCosts& b) { return float32_copy(b.data(), b.size()); }
-
 // {query, candidates: [{frame, cost, blocks}], ghosts: Float32Array k * joints * 12}
 val inspect(const CharacterHandle& h, int k, int min_gap) {
   return guard([&] {
-    Character& ch = get(h);
-    const std::vector<Candidate> cands = ch.candidates(k, min_gap);
+    const Character& ch = get(h);
     val out = val::object();
-    out.set("query", float32_copy(ch.last_query(), feature::kDims));
-    val list = val::array();
-    const size_t per = static_cast<size_t>(ch.matcher().database().joints()) * kSkinFloats;
-    std::vector<float> ghosts(per * cands.size());
-    for (size_t i = 0; i < cands.size(); ++i) {
-      val c = val::object();
-      c.set("frame", cands[i].frame);
-      c.set("cost", cands[i].cost);
-      c.set("blocks", blocks_of(cands[i].blocks));
-      list.call<void>("push", c);
-      ch.frame_skin(cands[i].frame, &ghosts[per * i]);
-    }
-    out.set("candidates", list);
-    out.set("ghosts", float32_copy(ghosts.data(), ghosts.size()));
+    set_inspection(out, ch.matcher().database(), ch.display().rest(), ch.last_query(), k, min_gap,
+                   ch.matcher().root_rotation(), ch.matcher().root_position());
     return out;
   });
 }
@@ -169,7 +155,7 @@ val frame_blocks(const CharacterHandle& h, int frame) {
   return guard([&] {
     const Database& db = get(h).matcher().database();
     if (frame < 0 || frame >= db.frames) throw std::out_of_range("frameBlocks: frame out of range");
-    return blocks_of(block_costs(get(h).last_query(), db.feature(frame)));
+    return block_costs_of(get(h).last_query(), db.feature(frame));
   });
 }
 

@@ -7,6 +7,7 @@
 #include "shared/crowd/crowd.h"
 #include "shared/pose/skinning.h"
 #include "wasm/handles.h"
+#include "wasm/inspection.h"
 #include "wasm/js_arrays.h"
 #include "wasm/js_error.h"
 
@@ -139,6 +140,44 @@ val stats(const CrowdHandle& h) {
     return out;
   });
 }
+// Steps member i started with a search (0: none yet); it changes when inspect() has something new.
+int search_steps(const CrowdHandle& h, int i) {
+  return guard([&] {
+    if (i < 0 || i >= get(h).size()) throw std::out_of_range("Crowd.searchSteps: member out of range");
+    const MemberSearch& s = get(h).last_search(i);
+    return s.searched ? s.steps : 0;
+  });
+}
+
+// Member i's last search for the inspector: {member, frame (its step's matched frame), playing (the frame
+// playing now), rejected, steps, query, feature (the matched frame's 27 numbers), blocks (their cost per
+// block), candidates, ghosts (posed where the member stands), root [x, z, yaw], goal [x, z]}.
+// Throws before the member's first search.
+val inspect(const CrowdHandle& h, int i, int k, int min_gap) {
+  return guard([&] {
+    const Crowd& c = get(h);
+    if (i < 0 || i >= c.size()) throw std::out_of_range("Crowd.inspect: member out of range");
+    const MemberSearch& s = c.last_search(i);
+    if (!s.searched) throw std::logic_error("Crowd.inspect: this member has not searched yet");
+    const Database& db = *h.db;
+    const Matcher& m = c.member(i).matcher();
+    val out = val::object();
+    out.set("member", i);
+    out.set("frame", s.frame);
+    out.set("playing", m.frame());
+    out.set("rejected", s.rejected);
+    out.set("steps", s.steps);
+    out.set("feature", float32_copy(db.feature(s.frame), feature::kDims));
+    out.set("blocks", block_costs_of(s.query.data(), db.feature(s.frame)));
+    set_inspection(out, db, c.display(i).rest(), s.query.data(), k, min_gap, m.root_rotation(), m.root_position());
+    const float root[3] = {m.root_position().x(), m.root_position().z(), m.root_yaw()};
+    out.set("root", float32_copy(root, 3));
+    const float goal[2] = {c.goal(i).x(), c.goal(i).z()};
+    out.set("goal", float32_copy(goal, 2));
+    return out;
+  });
+}
+
 float frame_seconds(const CrowdHandle& h) { return guard([&] { return get(h).frame_seconds(); }); }
 
 }  // namespace
@@ -167,5 +206,7 @@ EMSCRIPTEN_BINDINGS(mmrl_crowd) {
       .function("setFootLock", &set_foot_lock)
       .function("clearStats", &clear_stats)
       .function("stats", &stats)
+      .function("searchSteps", &search_steps)
+      .function("inspect", &inspect)
       .function("frameSeconds", &frame_seconds);
 }

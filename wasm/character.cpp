@@ -161,23 +161,6 @@ const float* Character::last_query() const {
   return last_query_;
 }
 
-std::vector<Candidate> Character::candidates(int k, int min_gap) const {
-  if (k < 1 || k > 64) throw std::invalid_argument("inspect: k must be in 1..64");
-  return best_candidates(*db_, last_query(), k, min_gap);
-}
-
-void Character::frame_skin(int frame, float* out) const {
-  if (frame < 0 || frame >= db_->frames) throw std::out_of_range("frameSkin: frame out of range");
-  const int J = db_->joints();
-  std::vector<Vec3> P(J);
-  std::vector<Quat> R(J);
-  database_global_pose(*db_, frame, true, P.data(), R.data());
-  const Quat q = matcher().root_rotation();
-  const Vec3 t = matcher().root_position();
-  for (int j = 0; j < J; ++j) P[j] = q * P[j] + t, R[j] = (q * R[j]).normalized();
-  skin_matrices(display_.rest(), P.data(), R.data(), out);
-}
-
 void Character::trajectory_world(const float* action12, float* out12) const {
   for (int i = 0; i < ActionLayout::kSize; ++i)
     if (!std::isfinite(action12[i])) throw std::invalid_argument("trajectoryWorld: action has NaN/inf");

@@ -21,7 +21,6 @@
 #include "shared/pose/display_pose.h"
 #include "shared/quality/arrival_tracker.h"
 #include "shared/quality/motion_quality.h"
-#include "shared/search/candidates.h"
 
 namespace mmrl {
 
@@ -85,12 +84,8 @@ class Character {
   void clear_foot_skate() { display_.clear_skate(); }
   const std::vector<float>& skin();  // joints * kSkinFloats, of the pose shown
 
-  // The inspector: the query of the last search, and its k best candidates (shared/search/candidates.h),
-  // `min_gap` frames apart within a clip. Throws before the first search.
+  // The inspector: the query of the last search (its candidates: wasm/inspection.h). Throws before the first search.
   const float* last_query() const;
-  std::vector<Candidate> candidates(int k, int min_gap) const;
-  // Skinning matrices of database frame `frame` placed on the character's root now (a ghost pose).
-  void frame_skin(int frame, float* out) const;
   float speed() const;          // m/s, root speed of the frame playing
   float goal_distance() const;  // m, on the ground
   Vec3 goal() const;

@@ -54,6 +54,7 @@ Crowd::Crowd(const Database& db, const SearchIndex& index, int members, uint64_t
   }
   for (DisplayPose& d : displays_) d.set_foot_lock(config_.foot_lock);
   info_.assign(members, StepInfo{});
+  searches_.assign(members, MemberSearch{});
   stepping_.assign(members, 0);
   goal_time_.assign(members, 0.0);
   colliding_.assign(members, 0);
@@ -104,7 +105,15 @@ void Crowd::act_idle(const float* actions) {
   size_t r = 0;
   for (int i : idle_) {
     const bool valid = r < searched.size() && searched[r] == i;
+    MemberSearch& last = searches_[i];
+    if (valid) {
+      std::copy_n(&queries[r * feature::kDims], feature::kDims, last.query.begin());
+      last.searched = true;
+    }
     members_[i]->start_step(valid ? results[r++] : SearchResult{}, info_[i]);
+    last.frame = members_[i]->matcher().frame();
+    last.rejected = !valid;
+    ++last.steps;
     stepping_[i] = 1;
     ++stats_.steps;
   }

@@ -4,15 +4,27 @@
 // over (the batch the page's policy runs on), and their first steps are staggered so that about one in
 // per-step-frames acts on any frame. It counts collisions between members (two discs starting to overlap),
 // arrivals and their time, and keeps the pose shown and its skinning matrices for every member.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <random>
 #include <vector>
 
 #include "shared/crowd/crowd_member.h"
+#include "shared/db/features.h"
 #include "shared/pose/display_pose.h"
 
 namespace mmrl {
+
+// A member's last search, for the inspector: its query and the frame its step started on (the matched
+// frame, or the frame playing when nothing beat it or the action was rejected).
+struct MemberSearch {
+  std::array<float, feature::kDims> query{};
+  int frame = -1;         // -1: no step started yet
+  bool rejected = false;  // the action had NaN/inf: not searched, the query is the one before
+  bool searched = false;  // query holds a search's query
+  int steps = 0;          // steps this member started
+};
 
 struct CrowdStats {
   double seconds = 0;          // simulated
@@ -52,6 +64,7 @@ class Crowd {
   const CrowdMember& member(int i) const { return *members_.at(i); }
   Vec3 goal(int i) const { return members_.at(i)->goal(); }
   bool colliding(int i) const { return colliding_.at(i) != 0; }
+  const MemberSearch& last_search(int i) const { return searches_.at(i); }
   // Every member's pose shown, as skinning matrices: size() x joints x kSkinFloats (full pose only).
   const std::vector<float>& skin() const { return skin_; }
   // size() x 4: x, z, yaw, speed (m/s) of each root.
@@ -73,6 +86,7 @@ class Crowd {
   std::vector<std::unique_ptr<CrowdMember>> members_;
   std::vector<DisplayPose> displays_;
   std::vector<StepInfo> info_;
+  std::vector<MemberSearch> searches_;
   std::vector<char> stepping_;
   std::vector<int> hold_;        // frames to play before a first step (the stagger)
   std::vector<double> goal_time_;

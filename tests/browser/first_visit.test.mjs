@@ -19,16 +19,20 @@ test('a clean load: no console warnings or errors, at most 12 MB, nothing of oth
   page.on('console', (m) => { if (['warning', 'error'].includes(m.type()) && !BROWSER_NOISE.test(m.text())) messages.push(`${m.type()}: ${m.text()}`); });
   page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
   page.on('response', async (r) => { try { sizes.set(r.url(), (await r.body()).length); } catch { /* redirects */ } });
-  const t0 = Date.now();
   await page.goto(env.server.url);
   await waitReady(page, 60000);
-  const wall = Date.now() - t0;
   await page.evaluate(() => window.__mmrl.simulate(1));
   await page.waitForTimeout(1000);
   const timings = await page.evaluate(() => window.__mmrl.timings);
+  // Start-up's marks (boot.js), in ms after navigation start (performance.timeOrigin).
+  const marks = await page.evaluate(() => performance.getEntriesByType('mark').filter((m) => m.name.startsWith('mmrl:')).map((m) => `${m.name.slice(5)} ${Math.round(m.startTime)}`));
+  const ms = (k) => Math.round(timings[k]);
   const total = [...sizes.values()].reduce((a, b) => a + b, 0);
   const biggest = [...sizes.entries()].sort((a, b) => b[1] - a[1]).slice(0, 5).map(([u, b]) => `${new URL(u).pathname} ${(b / 1e6).toFixed(2)} MB`);
-  t.diagnostic(`download ${(total / 1e6).toFixed(2)} MB in ${sizes.size} files (${biggest.join(', ')}); interactive ${Math.round(timings.interactiveMs)} ms after the page's script started, ${wall} ms after navigation (core ${Math.round(timings.coreMs)} ms, database ${Math.round(timings.databaseMs)} ms)`);
+  t.diagnostic(`download ${(total / 1e6).toFixed(2)} MB in ${sizes.size} files (${biggest.join(', ')})`);
+  t.diagnostic(`interactive ${ms('interactiveMs')} ms after the page's script started, ${ms('interactiveAtMs')} ms after navigation (script started at ${ms('scriptStartMs')} ms); ` +
+    `after the script started: manifest ${ms('manifestMs')}, onnxruntime's wasm downloaded ${ms('ortDownloadMs')}, database downloaded ${ms('databaseDownloadMs')}, core ${ms('coreMs')}, plane policy ready ${ms('policyReadyMs')} ms; ` +
+    `then database ${ms('databaseMs')}, policy wait ${ms('policyMs')}, views ${ms('viewsMs')} ms; marks after navigation: ${marks.join(', ')}`);
   assert.deepEqual(messages, []);
   assert.ok(total <= 12e6, `downloaded ${total} bytes`);
   const urls = [...sizes.keys()].map((u) => new URL(u).pathname);

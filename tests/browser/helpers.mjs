@@ -71,3 +71,14 @@ export async function canvasVariance(page) {
     return sum2 / n - mean * mean;
   });
 }
+
+// A click as a person makes one: press and release 80 ms apart by their event times. page.mouse.click
+// waits for the page to take the press before releasing, and a page busy drawing with software GL then
+// turns it into a long press (which the page does not take for a click).
+export async function quickClick(page, x, y) {
+  const cdp = await page.context().newCDPSession(page);
+  const t = Date.now() / 1000;
+  const send = (type, dt) => cdp.send('Input.dispatchMouseEvent', { type, x, y, button: 'left', clickCount: 1, timestamp: t + dt });
+  await Promise.all([send('mousePressed', 0), send('mouseReleased', 0.08)]);
+  await cdp.detach();
+}

@@ -113,3 +113,57 @@ test('Crowd: bad input is refused, the crowd stays usable', () => {
   assert.equal(crowd.skin().length, 6 * J * 12);
   crowd.delete();
 });
+
+// Plays frames (the baseline acting for idle members) until member i is idle again; returns the frames played.
+function playUntilIdle(crowd, i) {
+  for (let f = 1; f < 1000; ++f) {
+    crowd.playFrame();
+    if (Array.from(crowd.idle()).includes(i)) return f;
+    if (crowd.idleCount()) crowd.actIdle(Float32Array.from(crowd.baselineIdle()));
+  }
+  throw new Error(`member ${i} never finished its step`);
+}
+
+test('Crowd.inspect: a member\'s last search - the query it searched, the frame it matched, candidates posed where it stands', () => {
+  const crowd = new M.Crowd(db, index, 9, 4, {});
+  assert.throws(() => crowd.inspect(0, 4, 20), /not searched/);
+  assert.equal(crowd.searchSteps(0), 0);
+  assert.throws(() => crowd.inspect(9, 4, 20), /out of range/);
+  const i = crowd.idle()[0];
+  crowd.actIdle(Float32Array.from(crowd.baselineIdle()));
+  const first = crowd.inspect(i, 4, 20);
+  assert.equal(first.member, i);
+  assert.equal(first.steps, 1);
+  assert.equal(crowd.searchSteps(i), 1);
+  assert.equal(first.playing, first.frame, 'no frame played since the step started');
+
+  // Its next step searches a trajectory we choose: the query is [c of the frame playing, that trajectory].
+  const played = playUntilIdle(crowd, i);
+  const before = crowd.inspect(i, 4, 20);
+  assert.deepEqual(Array.from(before.query), Array.from(first.query), 'unchanged until the member searches again');
+  assert.ok(before.playing !== before.frame && played > 0);
+  const idle = Array.from(crowd.idle()), actions = Float32Array.from(crowd.baselineIdle());
+  const wanted = Array.from(db.feature(before.frame)).slice(15);
+  actions.set(wanted, 12 * idle.indexOf(i));
+  crowd.actIdle(actions);
+  const info = crowd.inspect(i, 4, 20);
+  assert.equal(info.steps, 2);
+  assert.deepEqual(Array.from(info.query).slice(0, 15), Array.from(db.feature(before.playing)).slice(0, 15));
+  assert.deepEqual(Array.from(info.query).slice(15), wanted);
+  // Matched frame, its features and cost per block; the candidates are brute force's best, ascending.
+  assert.equal(info.frame, info.playing);
+  assert.deepEqual(Array.from(info.feature), Array.from(db.feature(info.frame)));
+  const matched = info.blocks.reduce((a, b) => a + b, 0);
+  assert.equal(info.candidates[0].frame, M.searchBruteForce(db, info.query).frame);
+  assert.ok(matched >= info.candidates[0].cost - 1e-4, `the matched frame costs ${matched}, the best ${info.candidates[0].cost}`);
+  for (let k = 1; k < 4; ++k) assert.ok(info.candidates[k].cost >= info.candidates[k - 1].cost);
+  // Ghosts: each candidate's root joint stands where the member stands.
+  const roots = crowd.roots();
+  assert.deepEqual(Array.from(info.root), [roots[4 * i], roots[4 * i + 1], roots[4 * i + 2]]);
+  assert.equal(info.ghosts.length, 4 * J * 12);
+  for (let k = 0; k < 4; ++k) {
+    const g = info.ghosts.subarray(k * J * 12);
+    assert.ok(Math.hypot(g[3] - info.root[0], g[11] - info.root[1]) < 1e-4, `ghost ${k} at ${g[3]}, ${g[11]}`);
+  }
+  crowd.delete();
+});

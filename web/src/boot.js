@@ -36,12 +36,13 @@ export async function loadCore(params, base, compressed = null) {
   let createMmrl;
   try {
     ({ default: createMmrl } = await import(/* @vite-ignore */ url.href));
+    performance.mark('mmrl:core-script');
   } catch (e) {
     throw new Error(`the WebAssembly core ${url.pathname} could not be loaded (${e.message})`);
   }
   let wasmModule = null;
   if (compiling) {
-    try { wasmModule = await compiling; } catch (e) { throw new Error(`the WebAssembly core ${compressed} could not be loaded (${e.message})`); }
+    try { wasmModule = await compiling; performance.mark('mmrl:core-compiled'); } catch (e) { throw new Error(`the WebAssembly core ${compressed} could not be loaded (${e.message})`); }
   }
   // locateFile: the .wasm next to the .mjs, wherever the page is served from.
   const options = { locateFile: (f) => new URL(f, url).href };
@@ -51,19 +52,26 @@ export async function loadCore(params, base, compressed = null) {
   } catch (e) {
     throw new Error(`the WebAssembly core failed to start (${String(e.message || e)})`);
   }
+  performance.mark('mmrl:core-started');
   M.mjsUrl = url.href;
   M.wasmModule = wasmModule;
   return M;
 }
 
-export async function loadDatabase(M, url, base) {
+// The database file's bytes (gunzipped when .gz), with a readable error. Start-up begins it before the
+// core is there: the download and gunzip need no wasm.
+export async function downloadDatabase(url, base) {
+  try {
+    return await fetchBytes(new URL(url, base));
+  } catch (e) {
+    throw new Error(`the motion database ${url} could not be downloaded (${e.message})`);
+  }
+}
+
+// download: the bytes' promise when the download was started earlier (downloadDatabase).
+export async function loadDatabase(M, url, base, download = null) {
   if (url) {
-    let bytes;
-    try {
-      bytes = await fetchBytes(new URL(url, base));
-    } catch (e) {
-      throw new Error(`the motion database ${url} could not be downloaded (${e.message})`);
-    }
+    const bytes = await (download ?? downloadDatabase(url, base));
     try {
       return { db: M.Database.fromBytes(bytes), source: url };
     } catch (e) {

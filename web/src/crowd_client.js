@@ -59,6 +59,8 @@ export class RemoteCrowd {
     this.version = 0; this.goalsVersion = 0; this.spare = [];
     this.latest = null; this.goalsArray = new Float32Array(2 * size);
     this.receiveMs = 0;  // main-thread ms taking the last frame in
+    // The inspected member (-1: none) and its last search, as the worker sent it (a new one per step).
+    this.inspecting = -1; this.inspection = null; this.inspectionVersion = 0;
     // Settings and targets given before the worker has the crowd wait for it, in order.
     this.early = [];
     this.ready = host.ready.then(() => {
@@ -79,6 +81,7 @@ export class RemoteCrowd {
     }
     this.latest = f;
     if (f.goals) { this.goalsArray = f.goals; this.goalsVersion++; }
+    if (f.inspection) this._inspected(f.inspection);
     this.version++;
     this.receiveMs = performance.now() - t0;
   }
@@ -98,6 +101,19 @@ export class RemoteCrowd {
     const old = this.held;
     this.held = skin;
     if (old && old !== skin && old !== this.latest?.skin) this.spare.push(old.buffer);
+  }
+
+  _inspected(info) {
+    if (info && info.member !== this.inspecting) return;  // sent for the member inspected before
+    this.inspection = info; this.inspectionVersion++;
+  }
+  // Inspects `member` (-1: none): the worker answers with its last search (null before its first), then
+  // sends it again with each frame on which the member searched anew; nobody else's is computed.
+  inspect(member) {
+    if (member === this.inspecting) return this.ready;
+    this.inspecting = member;
+    this._inspected(null);
+    return this.ready.then(() => this.host.call({ type: 'inspect', member })).then((m) => { if (!this.closed) this._inspected(m.inspection); });
   }
 
   size() { return this.n; }

@@ -9,6 +9,7 @@ import { instantiateWith } from './boot.js';
 
 let M = null, db = null, index = null, crowd = null, policy = null, rl = false;
 let obs = new Float32Array(0), actions = new Float32Array(0), lastGoals = null;
+let inspected = -1, inspectedSteps = 0;  // the member the page inspects (-1: none), its search last sent
 const pool = [];  // buffers the page gave back, reused for the next frames
 const stepMs = { sum: 0, n: 0 };
 
@@ -52,6 +53,16 @@ async function playFrame() {
   crowd.playFrame();
 }
 
+// The inspected member's last search (query, matched frame, costs, candidates and their poses), only
+// when it is new: a new step searched or a new selection (`always`). The other members cost nothing.
+function inspection(always = false) {
+  if (!crowd || inspected < 0 || inspected >= crowd.size()) return null;
+  const steps = crowd.searchSteps(inspected);
+  if (!steps || (steps === inspectedSteps && !always)) return null;
+  inspectedSteps = steps;
+  return crowd.inspect(inspected, 4, 20);
+}
+
 // What the page draws: skinning matrices, roots, and the goals when they changed.
 function frameMessage(id, simMs, frames) {
   const s = crowd.skin(), r = crowd.roots();
@@ -62,7 +73,7 @@ function frameMessage(id, simMs, frames) {
   if (changed) lastGoals = g.slice();
   const transfer = [skin.buffer, roots.buffer, ...(changed ? [g.buffer] : [])];
   self.postMessage({
-    type: 'frame', id, frames, skin, roots, goals: changed ? g : null, stats: crowd.stats(), simMs, frameSeconds: crowd.frameSeconds(),
+    type: 'frame', id, frames, skin, roots, goals: changed ? g : null, inspection: inspection(), stats: crowd.stats(), simMs, frameSeconds: crowd.frameSeconds(),
     stepMs: stepMs.n ? stepMs.sum / stepMs.n : 0, policyMs: policy?.avgMs ?? 0, memoryBytes: M.HEAPU8.buffer.byteLength,
   }, transfer);
 }
@@ -83,7 +94,7 @@ async function handle(m) {
     case 'crowd':
       crowd?.delete();
       crowd = new M.Crowd(db, index, m.size, m.seed, { avoidance: m.avoidance, footLock: m.footLock });
-      lastGoals = null; stepMs.sum = stepMs.n = 0;
+      lastGoals = null; stepMs.sum = stepMs.n = 0; inspectedSteps = 0;
       frameMessage(m.id, 0, 0);
       return;
     case 'run': {
@@ -103,6 +114,10 @@ async function handle(m) {
       frameMessage(m.id, frames ? (performance.now() - t0) / frames : 0, frames);
       return;
     }
+    case 'inspect':  // member (-1: none); answered with its last search now (the page may be paused)
+      inspected = m.member; inspectedSteps = 0;
+      self.postMessage({ type: 'inspection', id: m.id, inspection: inspection(true) });
+      return;
     case 'controller': rl = !!m.rl; break;
     // Settings for a crowd closed meanwhile (the page left the mode) have nothing to act on.
     case 'target': if (crowd) target(m.x, m.z); break;

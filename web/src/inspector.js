@@ -8,11 +8,12 @@ const GHOST_COLORS = ['#8fd0ff', '#b0e0a0', '#ffd08f', '#e0a0e0'];
 export function createInspector(el) {
   return {
     show(on) { el.hidden = !on; },
-    // info: Character.inspect(); feature: the matched frame's 27 numbers; blocks: its cost per block.
-    set(info, feature, frame, blocks) {
+    // info: Character.inspect() or Crowd.inspect(); feature: the matched frame's 27 numbers; blocks: its
+    // cost per block; who: whose search (the crowd member's, '' for the character).
+    set(info, feature, frame, blocks, who = '') {
       const q = info.query, total = blocks.reduce((a, b) => a + b, 0) || 1;
       const bar = (v, color) => `<i style="width:${Math.min(100, Math.abs(v) * 25).toFixed(0)}%;background:${color}"></i>`;
-      let html = `<h3>Inspector — frame ${frame}</h3><table><tr><th>block</th><th>query | matched</th><th>cost</th></tr>`;
+      let html = `<h3>Inspector — ${who}frame ${frame}</h3><table><tr><th>block</th><th>query | matched</th><th>cost</th></tr>`;
       BLOCKS.forEach(([name, begin, n], b) => {
         const cells = [];
         for (let d = begin; d < begin + n; d++) cells.push(`<span class="pair">${bar(q[d], '#4f7cc4')}${bar(feature[d], '#e8553a')}</span>`);

@@ -5,16 +5,17 @@ import * as THREE from 'three';
 import GUI from 'lil-gui';
 import { createScene } from './scene.js';
 import { MannequinCrowd, buildMannequinGeometry, restPositions } from './mannequin.js';
-import { createTargetMarker, createTrajectoryOverlay, createObstacleView, createCrowdTargets } from './overlays.js';
+import { createTargetMarker, createTrajectoryOverlay, createObstacleView, createCrowdTargets, createSelectionMarker } from './overlays.js';
 import { loadPolicy, configure as prepareRuntime, runtimeSettings } from './policy.js';
 import { CrowdWorker } from './crowd_client.js';
 import { World } from './world.js';
 import { createUi } from './ui.js';
-import { loadCore, loadDatabase, synthesizeDefault } from './boot.js';
+import { loadCore, loadDatabase, downloadDatabase, synthesizeDefault } from './boot.js';
 import { createSteeringInput } from './steering_input.js';
 import { createInspector } from './inspector.js';
 import { Timeline } from './timeline.js';
 
+performance.mark('mmrl:script');
 const params = new URLSearchParams(location.search);
 const base = document.baseURI;
 const ui = createUi();
@@ -24,6 +25,7 @@ const trajectory = createTrajectoryOverlay(view.scene);
 // The policy's own trajectory, shown when the run-time search played one of its samples instead.
 const declined = createTrajectoryOverlay(view.scene, { colors: [0xd04a4a, 0xd04a4a, 0xd04a4a], line: 0xa03030 });
 const obstacleView = createObstacleView(view.scene);
+const selection = createSelectionMarker(view.scene);  // the crowd member inspected
 const small = () => Math.min(window.innerWidth, window.innerHeight) < 560;
 let M = null, manifest = null, world = null, gui = null, contextLost = false;
 let crowdColors = [];
@@ -44,6 +46,7 @@ const settings = {
   get avoidance() { return world.avoidance; }, set avoidance(on) { world.setAvoidance(on); },
   get dataset() { return data.name; }, set dataset(d) { switchDataset(d); },
   speed: Number(params.get('speed') || 1), overlays: true, paused: false, inspector: false, scrub: 0,
+  member: 0,  // the crowd member the inspector shows (a click on one picks it)
   stepFrame: () => stepOnce('frame'), stepRl: () => stepOnce('rl'),
 };
 const hook = { ready: false, errors: ui.errors, timings: {} };
@@ -65,25 +68,58 @@ function exclusive(fn) {
 }
 const simulate = (dt) => exclusive(() => world.advance(dt));
 
-function renderOnce() { if (!contextLost) view.renderer.render(view.scene, view.camera); }
-renderOnce();  // the ground and sky show while the core loads, and behind any error panel
+// Nothing is drawn before the world is ready: under software GL the first frame (its shader programs, and
+// the compositor reading it back) holds the main thread for seconds, which start-up needs; the page's sky
+// colour shows meanwhile (the canvas is hidden until its first frame).
+view.renderer.domElement.style.visibility = 'hidden';
+function renderOnce() {
+  if (contextLost) return;
+  view.renderer.render(view.scene, view.camera);
+  view.renderer.domElement.style.visibility = '';
+}
+performance.mark('mmrl:scene');
 
 // A policy for `task` on the data set loaded: a URL parameter, else policies/<task>-<db id>.onnx, else (the
 // default set) policies/<task>.onnx. Failures are error cards; the baseline takes over (a notice says so).
+// id null: the URL as far as it is known before the database is (start-up's early load).
+function policyUrl(task, name, id) {
+  const files = manifest.policyFiles || {};
+  const generic = name === 'default' && !params.get('db');
+  return (name === 'default' && params.get(task === 'plane' ? 'policy' : 'obstaclesPolicy'))
+    || (id === null ? null : files[`${task}-${id}`]) || (generic ? (manifest.policies || {})[task] : null);
+}
+// Start-up loads the policies it needs while the core and the database load (the download, and the
+// session, whose creation compiles onnxruntime's wasm): a policy whose file does not depend on the
+// database id. Its checks against the database (id, observation size) wait for it (`settle`);
+// policyFor takes it if it picks the same file, else it is released.
+const early = new Map();  // task -> { url, policy: Promise<Policy>, settle({ id, obsSize }) }
+function startPolicy(task, name) {
+  const url = policyUrl(task, name, null);
+  if (!url) return;
+  let settle;
+  const checks = new Promise((resolve) => { settle = resolve; });
+  const policy = loadPolicy(url, checks.then((c) => c.obsSize), base, { task, databaseId: checks.then((c) => c.id) }, manifest.compressed?.ort);
+  policy.catch(() => { /* reported by policyFor, if it is the one it picks */ });
+  early.set(task, { url, policy, settle });
+}
 const policyCache = new Map();
 async function policyFor(task) {
   const key = `${task}@${data.db.id()}`;
   if (policyCache.has(key)) return policyCache.get(key);
-  const files = manifest.policyFiles || {};
-  const generic = data.name === 'default' && !params.get('db');
-  const url = (data.name === 'default' && params.get(task === 'plane' ? 'policy' : 'obstaclesPolicy'))
-    || files[`${task}-${data.db.id()}`] || (generic ? (manifest.policies || {})[task] : null);
-  let policy = null;
-  if (url) {
-    const ch = new M.Character(data.db, data.index, task, 1), obsSize = ch.observationSize();
+  const url = policyUrl(task, data.name, data.db.id());
+  const started = early.get(task);
+  early.delete(task);
+  let policy = null, obsSize = 0;
+  if (url || started) {
+    const ch = new M.Character(data.db, data.index, task, 1);
+    obsSize = ch.observationSize();
     ch.delete();
+  }
+  started?.settle({ id: data.db.id(), obsSize });
+  if (started && started.url !== url) started.policy.then((p) => p.release(), () => {}).catch(() => {});
+  if (url) {
     try {
-      policy = await loadPolicy(url, obsSize, base, { task, databaseId: data.db.id() }, manifest.compressed?.ort);
+      policy = await (started?.url === url ? started.policy : loadPolicy(url, obsSize, base, { task, databaseId: data.db.id() }, manifest.compressed?.ort));
     } catch (e) { ui.error(`RL policy (${task})`, e); }
   }
   if (!policy) ui.notice(`policy-${task}`, `No RL policy for the ${task} task on this data set${url ? ' (it failed to load)' : ''} — the baseline controller drives ${task === 'plane' ? 'the character' : 'the obstacle and crowd modes'}.`, 'Baseline controller');
@@ -92,12 +128,13 @@ async function policyFor(task) {
 }
 
 const datasetUrl = (name) => (name === 'default' ? params.get('db') || manifest.database : manifest.datasets?.[name]?.database);
-async function loadDataset(name) {
+// download: the database's bytes when start-up began downloading them before the core was there.
+async function loadDataset(name, download = null) {
   const url = datasetUrl(name);
   if (name !== 'default' && !url) throw new Error(`no ${name} data set in this build`);
   let loaded;
   try {
-    loaded = await loadDatabase(M, url, base);
+    loaded = await loadDatabase(M, url, base, download);
   } catch (e) {
     if (name !== 'default') throw e;
     // The default set can always be made in the page: a walking character instead of an empty scene.
@@ -109,35 +146,50 @@ async function loadDataset(name) {
   return { name, db: loaded.db, index, source: loaded.source };
 }
 
+// Start-up: after the manifest, everything that needs no other part starts at once - onnxruntime's wasm
+// download, the policies (download, session: onnxruntime compiles its wasm), the core (its script and
+// wasm, compiled as they arrive), the database's download and gunzip; then what needs the core: the
+// database (Database.fromBytes, the search index), the policies' checks against it, the views.
+// hook.timings: ms since the page's script started (scriptStartMs after navigation; interactiveAtMs is
+// the interactive time after navigation), and each phase's own ms.
 async function start() {
-  const t0 = performance.now();
+  const t0 = performance.now(), since = () => performance.now() - t0;
+  hook.timings.scriptStartMs = t0;
   ui.loading('Loading the motion-matching core…');
   manifest = { policies: {}, policyFiles: {}, database: null, datasets: {}, compressed: {} };
   try {
     const res = await fetch(new URL('manifest.json', base));
     if (res.ok) manifest = { ...manifest, ...(await res.json()) };
   } catch { /* served without a manifest (dev server): defaults below */ }
+  hook.timings.manifestMs = since();
+  performance.mark('mmrl:manifest');
 
-  // onnxruntime's wasm downloads while the core starts and the database loads (start-up budget).
-  prepareRuntime(base, manifest.compressed?.ort).catch(() => { /* reported by the policy load */ });
+  let wanted = params.get('dataset') || 'default';
+  if (wanted !== 'default' && !(manifest.datasets || {})[wanted]) { ui.notice('dataset', `No '${wanted}' data set in this build: the default set is shown.`); wanted = 'default'; }
+  const mode = params.get('mode') || 'plane';
+  prepareRuntime(base, manifest.compressed?.ort).then(() => { hook.timings.ortDownloadMs = since(); }, () => { /* reported by the policy load */ });
+  startPolicy('plane', wanted);
+  if (mode !== 'plane') startPolicy('obstacles', wanted);  // per-mode assets: fetched when needed
+  early.get('plane')?.policy.then(() => { hook.timings.policyReadyMs = since(); }, () => {});
+  const dbUrl = datasetUrl(wanted);
+  const download = dbUrl ? downloadDatabase(dbUrl, base) : null;
+  download?.then(() => { hook.timings.databaseDownloadMs = since(); }, () => { /* reported by loadDataset */ });
+
   M = await loadCore(params, base, manifest.compressed?.core);
-  hook.timings.coreMs = performance.now() - t0;
+  hook.timings.coreMs = since();
   // The soak test watches it grow: the page's core and the crowd worker's.
   hook.wasmMemoryBytes = () => (M.HEAPU8?.buffer.byteLength ?? 0) + (crowdHost?.memoryBytes ?? 0);
   ui.loading('Building the motion database…');
-  await new Promise((r) => setTimeout(r, 0));  // let the message paint
   const t1 = performance.now();
-  let wanted = params.get('dataset') || 'default';
-  if (wanted !== 'default' && !(manifest.datasets || {})[wanted]) { ui.notice('dataset', `No '${wanted}' data set in this build: the default set is shown.`); wanted = 'default'; }
-  Object.assign(data, await loadDataset(wanted));
-  hook.timings.databaseMs = performance.now() - t1;
+  Object.assign(data, await loadDataset(wanted, download));
+  hook.timings.databaseMs = performance.now() - t1;  // after the core: the wait for its bytes, fromBytes, the index
 
   ui.loading('Loading the RL policy…');
   const t2 = performance.now();
   const policies = { plane: await policyFor('plane'), obstacles: null };
-  hook.timings.policyMs = performance.now() - t2;
-  const mode = params.get('mode') || 'plane';
-  if (mode !== 'plane') policies.obstacles = await policyFor('obstacles');  // per-mode assets: fetched when needed
+  if (mode !== 'plane') policies.obstacles = await policyFor('obstacles');
+  hook.timings.policyMs = performance.now() - t2;  // the wait for the policies after the database
+  const t3 = performance.now();
   world = new World(M, data.db, data.index, policies, { seed: Number(params.get('seed') || 1), crowdSize: Number(params.get('crowd') || 50), crowdHost: crowdHostFor });
   world.setSearch(params.get('search') !== '0');
   world.onFrame = recordFrame;
@@ -151,7 +203,9 @@ async function start() {
   saveUrl();  // the link keeps its clicks (entering the mode above cleared the episode's)
   buildGui();
   installInput();
-  hook.timings.interactiveMs = performance.now() - t0;
+  hook.timings.viewsMs = performance.now() - t3;
+  hook.timings.interactiveMs = since();
+  hook.timings.interactiveAtMs = performance.now();
   ui.loading('');
   hook.ready = true;
   requestAnimationFrame(tick);
@@ -187,8 +241,11 @@ function refreshPanel() {
   modeControls.crowd.forEach((c) => c.show(world?.mode === 'crowd'));
   modeControls.single.forEach((c) => c.show(world?.mode !== 'crowd'));
   steering.show(world?.controller === 'steer');
-  inspector.show(settings.inspector && world?.mode !== 'crowd');
+  memberControl?.max(Math.max(0, (world?.count() ?? 1) - 1)).show(world?.mode === 'crowd' && settings.inspector);
+  inspector.show(settings.inspector);
+  if (world?.crowd) world.crowd.inspect(settings.inspector ? Math.min(settings.member, world.count() - 1) : -1).catch(() => { /* crowd.host.failure: the loop reports it */ });
 }
+let memberControl = null;
 
 // `controller`: the one to keep (the one in use by default) when this mode has a policy for it;
 // otherwise the baseline takes over.
@@ -270,8 +327,9 @@ function buildGui() {
   modeControls.single.push(
     gui.add(settings, 'stepFrame').name('step one frame'),
     gui.add(settings, 'stepRl').name('step one RL step'),
-    gui.add(settings, 'scrub', -30, 0, 1 / 60).name('timeline (s, paused)').onChange((s) => scrub(s)),
-    gui.add(settings, 'inspector').name('inspector + ghosts').onChange(() => refreshPanel()));
+    gui.add(settings, 'scrub', -30, 0, 1 / 60).name('timeline (s, paused)').onChange((s) => scrub(s)));
+  gui.add(settings, 'inspector').name('inspector + ghosts').onChange(() => refreshPanel());
+  memberControl = gui.add(settings, 'member', 0, Math.max(0, world.count() - 1), 1).name('crowd member').onChange(() => refreshPanel());
   modeControls.crowd.push(gui.add(settings, 'avoidance').name('avoid each other'));
   modeControls.obstacles.push(
     gui.add(settings, 'level', 0, 10, 1).name('obstacle level'),
@@ -296,6 +354,9 @@ function installInput() {
     // A click or a tap, not an orbit drag: little movement, short press.
     if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > (e.pointerType === 'touch' ? 12 : 6) || e.timeStamp - down.t > 600) return;
     down = null;
+    // The crowd's inspector on: a click on a member inspects it (elsewhere, it sets the target).
+    const member = world.crowd && settings.inspector ? memberAt(e.clientX, e.clientY) : -1;
+    if (member >= 0) { selectMember(member); return; }
     const p = view.pickGround(e.clientX, e.clientY);
     if (!p) { ui.hint('Tap or click the ground to set a target', e.clientX, e.clientY); return; }
     setTarget(p.x, p.z);
@@ -304,6 +365,27 @@ function installInput() {
   document.addEventListener('visibilitychange', () => { last = performance.now(); });
   el.addEventListener('webglcontextlost', (e) => { e.preventDefault(); contextLost = true; ui.notice('context', 'The graphics context was lost — restoring…', 'Graphics'); });
   el.addEventListener('webglcontextrestored', () => { contextLost = false; ui.notice('context', ''); hook.contextRestored = (hook.contextRestored || 0) + 1; });
+}
+
+// The crowd member drawn under a screen point: the nearest whose feet-to-head segment on screen passes
+// within a quarter of its screen height (at least 8 px) of it; -1 if none.
+function memberAt(x, y) {
+  const r = world.crowd.roots(), n = world.count();
+  let best = -1, bestD = Infinity;
+  for (let i = 0; i < n; i++) {
+    const a = view.toScreen(r[4 * i], 0, r[4 * i + 1]), b = view.toScreen(r[4 * i], 1.7, r[4 * i + 1]);
+    if (!a.visible || !b.visible) continue;
+    const dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy || 1;
+    const t = Math.max(0, Math.min(1, ((x - a.x) * dx + (y - a.y) * dy) / len2));
+    const d = Math.hypot(x - a.x - t * dx, y - a.y - t * dy);
+    if (d < Math.max(8, 0.25 * Math.sqrt(len2)) && d < bestD) { best = i; bestD = d; }
+  }
+  return best;
+}
+function selectMember(i) {
+  settings.member = i;
+  settings.inspector = true;
+  refreshPanel();
 }
 
 function setTarget(x, z) {
@@ -352,6 +434,8 @@ let last = performance.now(), fps = 0, flashUntil = 0, fpsFrames = 0, fpsStart =
 async function tick(now) {
   const dt = Math.min((now - last) / 1000, 0.1);  // a long gap (tab switch, debugger) is not simulated
   last = now;
+  // The frame after the first drawn one starts once that one is on screen (start-up's last figure).
+  if (lastDrawn && !hook.timings.firstFrameAtMs) hook.timings.firstFrameAtMs = performance.now();
   // Frames counted over 1 s windows (an average of 1/dt would overstate a jerky frame rate).
   fpsFrames++;
   if (now - fpsStart >= 1000) { fps = (fpsFrames * 1000) / (now - fpsStart); fpsFrames = 0; fpsStart = now; }
@@ -399,6 +483,18 @@ const crowdRows = () => {
   ];
 };
 
+// The HUD's lines on the member inspected: where it is now (the latest frame), what its last search chose.
+const memberRows = (info) => {
+  const i = info.member, r = world.crowd.roots(), g = world.crowd.goals();
+  return [
+    ['member', `${i} of ${world.count()}`],
+    ['its speed', `${r[4 * i + 3].toFixed(2)} m/s`],
+    ['its target', `${Math.hypot(g[2 * i] - r[4 * i], g[2 * i + 1] - r[4 * i + 1]).toFixed(2)} m`],
+    ['its steps', String(info.steps)],
+    ['its match', `frame ${info.frame}, cost ${info.blocks.reduce((a, b) => a + b, 0).toFixed(3)}`],
+  ];
+};
+
 const drawn = { crowd: null, version: -1, goals: -1 };  // the crowd frame and goals on the GPU
 let hudAt = 0;
 function draw(dt) {
@@ -415,7 +511,9 @@ function draw(dt) {
     if (drawn.crowd !== c || drawn.goals !== c.goalsVersion) crowdTargets.setPositions(c.goals(), Math.min(world.count(), crowdView.capacity));
     Object.assign(drawn, { crowd: c, version: c.version, goals: c.goalsVersion });
     trajectory.group.visible = declined.group.visible = false;
+    drawMemberInspector(c);
   } else {
+    selection.hide();
     const a0 = world.agents[0];
     person.setSkins(timeline.isLive() ? a0.ch.skin() : timeline.skin());
     const root = world.rootPosition(0);
@@ -437,8 +535,9 @@ function draw(dt) {
   const hudDue = !crowd || performance.now() - hudAt > 150;
   if (hudDue) hudAt = performance.now();
   if (!hudDue) { /* the HUD keeps its last figures */ } else if (crowd) {
-    ui.frame('', false);
-    ui.hud([['fps', fps.toFixed(0)], ...crowdRows(), ['sim time', `${world.simTime.toFixed(1)} s`]]);
+    const info = inspectedMember();
+    ui.frame(info ? `member ${info.member}: matched frame ${info.frame}${info.rejected ? ' (kept)' : ''} / ${world.db.frames()}` : '', !!info && settings.overlays);
+    ui.hud([['fps', fps.toFixed(0)], ...crowdRows(), ['sim time', `${world.simTime.toFixed(1)} s`], ...(info ? memberRows(info) : [])]);
   } else {
     const a0 = world.agents[0], skate = a0.ch.footSkate();
     ui.frame(timeline.isLive() ? `matched frame ${a0.frame}${a0.rejected ? ' (kept)' : ''} / ${world.db.frames()}` : `replay ${timeline.offsetSeconds().toFixed(2)} s`, settings.overlays);
@@ -464,6 +563,7 @@ let inspected = -1;
 function drawInspector(a0) {
   const on = settings.inspector && world.mode !== 'crowd';
   if (!on) { ghosts.setCount(0); return; }
+  ghosts.mesh.position.set(0, 0, 0); ghosts.mesh.rotation.y = 0;  // posed on the character's root itself
   let info = null;
   try { info = a0.ch.inspect(4, 20); } catch { ghosts.setCount(0); return; }  // nothing searched yet
   const stamp = a0.ch.lastStep().steps * 1e6 + a0.frame;
@@ -475,6 +575,32 @@ function drawInspector(a0) {
     inspector.set(info, Array.from(world.db.feature(a0.frame)), a0.frame, Array.from(a0.ch.frameBlocks(a0.frame)));
   }
   hook.inspection = { frame: a0.frame, candidates: info.candidates.map((c) => ({ frame: c.frame, cost: c.cost, blocks: Array.from(c.blocks) })) };
+}
+
+// The crowd member inspected, with its last search as the worker sent it (null: none, or not yet).
+function inspectedMember() {
+  const c = world.crowd, info = c?.inspection;
+  return settings.inspector && info && info.member === c.inspecting ? info : null;
+}
+// The crowd's inspector: the member's last search (sent by the worker when it searched), its ghosts posed
+// where it stood then and moved with it since (its root now against its root then), a ring at its feet.
+const memberShown = { crowd: null, version: -1 };
+function drawMemberInspector(c) {
+  const info = inspectedMember();
+  if (!info) { ghosts.setCount(0); selection.hide(); return; }
+  const i = info.member, r = c.roots(), g = c.goals();
+  if (memberShown.crowd !== c || memberShown.version !== c.inspectionVersion) {
+    Object.assign(memberShown, { crowd: c, version: c.inspectionVersion });
+    ghosts.setSkins(info.ghosts.subarray(world.db.joints() * 12));  // candidates 2..k (the first is what plays)
+    ghosts.setCount(info.candidates.length - 1);
+    inspector.set(info, Array.from(info.feature), info.frame, Array.from(info.blocks), `member ${i}, `);
+    hook.inspection = { member: i, frame: info.frame, steps: info.steps, query: Array.from(info.query), candidates: info.candidates.map((k) => ({ frame: k.frame, cost: k.cost, blocks: Array.from(k.blocks) })) };
+  }
+  const yaw = r[4 * i + 2] - info.root[2], cos = Math.cos(yaw), sin = Math.sin(yaw);
+  ghosts.mesh.rotation.y = yaw;
+  // p_now - R(yaw) p_then: a point where the member stood goes where it stands.
+  ghosts.mesh.position.set(r[4 * i] - (cos * info.root[0] + sin * info.root[1]), 0, r[4 * i + 1] - (-sin * info.root[0] + cos * info.root[1]));
+  selection.set(r[4 * i], r[4 * i + 1], g[2 * i], g[2 * i + 1]);
 }
 
 // Test hook (tests/browser): everything a test reads or drives, in world metres and simulated seconds.
@@ -505,6 +631,21 @@ Object.assign(hook, {
   setFootLock: (on) => { settings.footLock = on; refreshPanel(); },
   setAvoidance: (on) => { world.setAvoidance(on); refreshPanel(); },
   setInspector: (on) => { settings.inspector = on; refreshPanel(); },
+  // The crowd's inspector: pick member i (as the panel's selector does), where it is drawn on screen (1 m
+  // up), what the worker reports for the member inspected (asked now, not the copy the page shows), and
+  // the ghosts' roots in the world as drawn.
+  selectMember: (i) => selectMember(i),
+  memberScreen: (i) => { const r = world.crowd.roots(); return view.toScreen(r[4 * i], 1.0, r[4 * i + 1]); },
+  workerInspection: async () => {
+    const m = await world.crowd.host.call({ type: 'inspect', member: world.crowd.inspecting });
+    const info = m.inspection;
+    return info && { member: info.member, frame: info.frame, playing: info.playing, steps: info.steps, query: Array.from(info.query), root: Array.from(info.root), candidates: info.candidates.map((k) => ({ frame: k.frame, cost: k.cost })) };
+  },
+  ghostRoots: () => {
+    ghosts.mesh.updateMatrix();
+    const per = world.db.joints() * 12, d = ghosts.data;
+    return Array.from({ length: ghosts.mesh.count }, (_, k) => new THREE.Vector3(d[k * per + 3], d[k * per + 7], d[k * per + 11]).applyMatrix4(ghosts.mesh.matrix).toArray());
+  },
   footSkate: () => world.agents[0].ch.footSkate(),
   // The motion quality and arrival of the run towards the target now (wasm Character.quality).
   quality: () => world.agents[0].ch.quality(),

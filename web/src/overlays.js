@@ -105,3 +105,26 @@ export function createCrowdTargets(scene, capacity) {
     setCount(n) { mesh.count = n; },
   };
 }
+
+// The crowd member the inspector shows: a ring at its feet and a line to its goal.
+export function createSelectionMarker(scene) {
+  const group = new THREE.Group();
+  const ring = new THREE.Mesh(new THREE.RingGeometry(0.42, 0.55, 40).rotateX(-Math.PI / 2),
+    new THREE.MeshBasicMaterial({ color: 0xffe14d, transparent: true, opacity: 0.95, depthWrite: false }));
+  ring.position.y = 0.015;
+  const geometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
+  const line = new THREE.Line(geometry, new THREE.LineDashedMaterial({ color: 0xffe14d, dashSize: 0.25, gapSize: 0.15 }));
+  group.add(ring);
+  scene.add(group, line);
+  group.visible = line.visible = false;
+  return {
+    set(x, z, gx, gz) {
+      group.position.set(x, 0, z);
+      const p = geometry.attributes.position;
+      p.setXYZ(0, x, 0.02, z); p.setXYZ(1, gx, 0.02, gz); p.needsUpdate = true;
+      line.computeLineDistances();
+      group.visible = line.visible = true;
+    },
+    hide() { group.visible = line.visible = false; },
+  };
+}

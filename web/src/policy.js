@@ -5,7 +5,7 @@ import ortWasm from 'onnxruntime-web/ort-wasm-simd-threaded.wasm?url';
 import { onnxMetadata } from './onnx_metadata.js';
 import { fetchBytes } from './fetch_bytes.js';
 import { verifyWeightsChecksum } from './onnx_checksum.js';
-import { setRuntime, sessionPolicy } from './policy_session.js';
+import { setRuntime, createSession, checkedPolicy } from './policy_session.js';
 
 export { Policy, runtimeSettings } from './policy_session.js';
 
@@ -29,6 +29,9 @@ export function configure(base, compressedWasm) {
 
 // Loads and checks a policy. Throws an Error with a readable message on a missing or corrupt file, or
 // on a policy trained for another task or database (`expect`: { task, databaseId }).
+// obsSize and expect.databaseId may be promises: start-up downloads the policy and creates its session
+// (onnxruntime compiles its wasm) while the core and the database load; the checks that need the
+// database wait for it, and a policy that fails them is released and refused as before.
 export async function loadPolicy(url, obsSize, base = document.baseURI, expect = {}, compressedWasm = null) {
   const runtime = configure(base, compressedWasm);
   let bytes;
@@ -47,8 +50,13 @@ export async function loadPolicy(url, obsSize, base = document.baseURI, expect =
   }
   if (expect.task && meta.env && meta.env !== expect.task)
     throw new Error(`policy ${url} was trained for the ${meta.env} task, not ${expect.task}`);
-  if (expect.databaseId && meta.database_id && meta.database_id !== expect.databaseId)
-    throw new Error(`policy ${url} was trained on database ${meta.database_id}; this page runs ${expect.databaseId}`);
   await runtime;
-  return sessionPolicy(bytes, url, obsSize);
+  const session = createSession(bytes, url);
+  session.catch(() => { /* reported below, after the database check */ });
+  const [databaseId, size] = await Promise.all([expect.databaseId, obsSize]);
+  if (databaseId && meta.database_id && meta.database_id !== databaseId) {
+    session.then((s) => s.release(), () => {}).catch(() => {});
+    throw new Error(`policy ${url} was trained on database ${meta.database_id}; this page runs ${databaseId}`);
+  }
+  return checkedPolicy(await session, bytes, url, size);
 }

@@ -22,6 +22,8 @@ export class Policy {
     this.lastMs = 0; this.avgMs = 0; this.runs = 0;
   }
 
+  release() { return this.session.release(); }
+
   // obs: Float32Array(batch * obsSize) -> Float32Array(batch * 12)
   async run(obs, batch = 1) {
     const t0 = performance.now();
@@ -36,19 +38,28 @@ export class Policy {
   }
 }
 
-// A session on checked model bytes, with one trial run: a wrong observation size shows here, not in the loop.
-export async function sessionPolicy(bytes, url, obsSize) {
-  let session;
+// A session on model bytes (what compiles onnxruntime's wasm, the first time).
+export async function createSession(bytes, url) {
   try {
-    session = await ort.InferenceSession.create(bytes, { executionProviders: ['wasm'], graphOptimizationLevel: 'all' });
+    return await ort.InferenceSession.create(bytes, { executionProviders: ['wasm'], graphOptimizationLevel: 'all' });
   } catch (e) {
     throw new Error(`policy ${url} is not a valid ONNX model (${String(e.message || e).split('\n')[0]})`);
   }
+}
+
+// A policy on a session, with one trial run: a wrong observation size shows here, not in the loop.
+export async function checkedPolicy(session, bytes, url, obsSize) {
   const policy = new Policy(session, url, obsSize, bytes);
   try {
     await policy.run(new Float32Array(obsSize), 1);
   } catch (e) {
+    session.release().catch(() => {});
     throw new Error(`policy ${url} does not take this page's ${obsSize} observations (${String(e.message || e).split('\n')[0]})`);
   }
   return policy;
+}
+
+// A session on checked model bytes, with its trial run.
+export async function sessionPolicy(bytes, url, obsSize) {
+  return checkedPolicy(await createSession(bytes, url), bytes, url, obsSize);
 }
