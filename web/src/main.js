@@ -71,11 +71,11 @@ const simulate = (dt) => exclusive(() => world.advance(dt));
 // Nothing is drawn before the world is ready: under software GL the first frame (its shader programs, and
 // the compositor reading it back) holds the main thread for seconds, which start-up needs; the page's sky
 // colour shows meanwhile (the canvas is hidden until its first frame).
-view.renderer.domElement.style.visibility = 'hidden';
+view.canvas.style.visibility = 'hidden';
 function renderOnce() {
-  if (contextLost) return;
+  if (contextLost || !view.renderer) return;
   view.renderer.render(view.scene, view.camera);
-  view.renderer.domElement.style.visibility = '';
+  view.canvas.style.visibility = '';
 }
 performance.mark('mmrl:scene');
 
@@ -174,6 +174,8 @@ async function start() {
   const dbUrl = datasetUrl(wanted);
   const download = dbUrl ? downloadDatabase(dbUrl, base) : null;
   download?.then(() => { hook.timings.databaseDownloadMs = since(); }, () => { /* reported by loadDataset */ });
+  view.attach();  // the WebGL context, while all that downloads (scene.js)
+  hook.timings.rendererMs = since();
 
   M = await loadCore(params, base, manifest.compressed?.core);
   hook.timings.coreMs = since();
@@ -346,7 +348,7 @@ const steering = createSteeringInput(document.body, {
 const inspector = createInspector(document.getElementById('inspector'));
 
 function installInput() {
-  const el = view.renderer.domElement;
+  const el = view.canvas;
   let down = null;
   // Event time stamps, not handling time: a slow frame between press and release is not a long press.
   el.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY, t: e.timeStamp }; });
@@ -712,4 +714,7 @@ Object.assign(hook, {
   loseContext: () => { const ext = view.renderer.getContext().getExtension('WEBGL_lose_context'); ext.loseContext(); return ext; },
 });
 
-start().catch((e) => { ui.loading(''); ui.error('The demo could not start', e); renderOnce(); });
+start().catch((e) => {
+  ui.loading(''); ui.error('The demo could not start', e);
+  try { view.attach(); renderOnce(); } catch { /* no WebGL: the error card says why the page is empty */ }
+});

@@ -8,7 +8,7 @@ const SKY = 0xbfd8ea;
 export const GROUND_SIZE = 200;  // metres; clicks outside it hit "the sky"
 
 // A 1 m grid drawn into a texture (lines stay visible at any distance, unlike 1-px GridHelper lines).
-function gridTexture(renderer) {
+function gridTexture() {
   const size = 256, c = document.createElement('canvas');
   c.width = c.height = size;
   // A CPU-backed canvas: uploading a GPU one reads its pixels back (Chromium warns "GPU stall due to ReadPixels").
@@ -19,20 +19,29 @@ function gridTexture(renderer) {
   const tex = new THREE.CanvasTexture(c);
   tex.wrapS = tex.wrapT = THREE.RepeatWrapping;
   tex.repeat.set(GROUND_SIZE / 2, GROUND_SIZE / 2);  // one texture tile = 2 m, a checker of 1 m
-  tex.anisotropy = renderer.capabilities.getMaxAnisotropy();
   tex.colorSpace = THREE.SRGBColorSpace;
   return tex;
 }
 
+// The canvas, scene, camera and controls exist at once; the WebGL renderer is made by attach(), which
+// start-up calls once its downloads are under way: creating the context holds the main thread while the
+// GPU process starts (half a second under software GL), and the downloads go on meanwhile.
 export function createScene(container) {
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-  renderer.setSize(container.clientWidth, container.clientHeight);
-  renderer.shadowMap.enabled = true;
-  renderer.shadowMap.type = THREE.PCFShadowMap;  // PCFSoftShadowMap is gone from three.js (it warns)
-  renderer.outputColorSpace = THREE.SRGBColorSpace;
-  renderer.toneMapping = THREE.ACESFilmicToneMapping;
-  container.appendChild(renderer.domElement);
+  const canvas = document.createElement('canvas');
+  container.appendChild(canvas);
+  let renderer = null;
+  function attach() {
+    if (renderer) return renderer;
+    renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    renderer.setSize(container.clientWidth, container.clientHeight);
+    renderer.shadowMap.enabled = true;
+    renderer.shadowMap.type = THREE.PCFShadowMap;  // PCFSoftShadowMap is gone from three.js (it warns)
+    renderer.outputColorSpace = THREE.SRGBColorSpace;
+    renderer.toneMapping = THREE.ACESFilmicToneMapping;
+    ground.material.map.anisotropy = renderer.capabilities.getMaxAnisotropy();
+    return renderer;
+  }
 
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(SKY);
@@ -55,13 +64,13 @@ export function createScene(container) {
 
   const ground = new THREE.Mesh(
     new THREE.PlaneGeometry(GROUND_SIZE, GROUND_SIZE),
-    new THREE.MeshStandardMaterial({ map: gridTexture(renderer), roughness: 0.95, metalness: 0 }));
+    new THREE.MeshStandardMaterial({ map: gridTexture(), roughness: 0.95, metalness: 0 }));
   ground.rotation.x = -Math.PI / 2;
   ground.receiveShadow = true;
   ground.name = 'ground';
   scene.add(ground);
 
-  const controls = new OrbitControls(camera, renderer.domElement);
+  const controls = new OrbitControls(camera, canvas);
   controls.target.set(0, 0.9, 0);
   controls.enableDamping = true;
   controls.minDistance = 1.5; controls.maxDistance = 40;
@@ -74,7 +83,7 @@ export function createScene(container) {
   const touched = () => { userUntil = performance.now() + 4000; };
   controls.addEventListener('start', touched);
   controls.addEventListener('end', touched);
-  renderer.domElement.addEventListener('wheel', touched, { passive: true });
+  canvas.addEventListener('wheel', touched, { passive: true });
 
   // Frame the ground box [x0, x1] x [z0, z1] (the character and its target, or the crowd): the orbit
   // target eases to its centre, the camera moves with it (the user's bearing is kept) and eases to a
@@ -131,14 +140,14 @@ export function createScene(container) {
     const w = container.clientWidth, h = container.clientHeight;
     if (w === 0 || h === 0) return;
     camera.aspect = w / h; camera.updateProjectionMatrix();
-    renderer.setSize(w, h);
+    renderer?.setSize(w, h);
   }
 
   const raycaster = new THREE.Raycaster();
   const ndc = new THREE.Vector2();
   // Screen position (client px) -> ground point, or null when the ray misses the ground.
   function pickGround(clientX, clientY) {
-    const r = renderer.domElement.getBoundingClientRect();
+    const r = canvas.getBoundingClientRect();
     ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
     raycaster.setFromCamera(ndc, camera);
     const hit = raycaster.intersectObject(ground, false)[0];
@@ -147,9 +156,9 @@ export function createScene(container) {
   // World point -> client px (tests click real screen positions of ground points).
   function toScreen(x, y, z) {
     const v = new THREE.Vector3(x, y, z).project(camera);
-    const r = renderer.domElement.getBoundingClientRect();
+    const r = canvas.getBoundingClientRect();
     return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height, visible: v.z < 1 };
   }
 
-  return { renderer, scene, camera, controls, sun, ground, track, update, azimuth, distance, frame, resize, pickGround, toScreen };
+  return { get renderer() { return renderer; }, attach, canvas, scene, camera, controls, sun, ground, track, update, azimuth, distance, frame, resize, pickGround, toScreen };
 }
