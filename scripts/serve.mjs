@@ -14,14 +14,17 @@ const TYPES = {
 };
 
 // routes: { '/url/path': Buffer | string } served before the files (tests inject broken files).
+// served: [url path, bytes] of every file sent (what a first visit downloads, workers' requests included).
 export function startServer({ root, port = 8080, host = '127.0.0.1', routes = {} } = {}) {
   const base = path.resolve(root);
+  const served = [];
   const server = http.createServer((req, res) => {
     const urlPath = decodeURIComponent(new URL(req.url, 'http://x').pathname);
     if (Object.hasOwn(routes, urlPath)) {
       const ext = path.extname(urlPath);
       res.writeHead(200, { 'Content-Type': TYPES[ext] || 'application/octet-stream' });
       res.end(routes[urlPath]);
+      served.push([urlPath, Buffer.byteLength(routes[urlPath])]);
       return;
     }
     let file = path.join(base, urlPath);
@@ -34,13 +37,14 @@ export function startServer({ root, port = 8080, host = '127.0.0.1', routes = {}
         'Content-Length': st.size, 'Cache-Control': 'no-cache',
       });
       fs.createReadStream(file).pipe(res);
+      served.push([urlPath, st.size]);
     });
   });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, host, () => {
       const { port: p } = server.address();
-      resolve({ url: `http://${host === '0.0.0.0' ? 'localhost' : host}:${p}/`, port: p,
+      resolve({ url: `http://${host === '0.0.0.0' ? 'localhost' : host}:${p}/`, port: p, served,
         close: () => new Promise((r) => { server.closeAllConnections?.(); server.close(r); }) });
     });
   });

@@ -15,15 +15,17 @@ const BROWSER_NOISE = /GL Driver Message .*GPU stall due to ReadPixels/;
 
 test('a clean load: no console warnings or errors, at most 12 MB, nothing of other modes or data sets', async (t) => {
   const page = await env.browser.newPage({ viewport: { width: 1100, height: 700 } });
-  const messages = [], sizes = new Map();
+  const messages = [];
   page.on('console', (m) => { if (['warning', 'error'].includes(m.type()) && !BROWSER_NOISE.test(m.text())) messages.push(`${m.type()}: ${m.text()}`); });
   page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
-  page.on('response', async (r) => { try { sizes.set(r.url(), (await r.body()).length); } catch { /* redirects */ } });
+  // What the server sent (the page's and its workers' requests alike), as a plain static server sends it.
+  env.server.served.length = 0;
   await page.goto(env.server.url);
   await waitReady(page, 60000);
   await page.evaluate(() => window.__mmrl.simulate(1));
   await page.waitForTimeout(1000);
   const timings = await page.evaluate(() => window.__mmrl.timings);
+  const sizes = new Map(env.server.served.map(([u, b]) => [new URL(u, env.server.url).href, b]));
   // Start-up's marks (boot.js), in ms after navigation start (performance.timeOrigin).
   const marks = await page.evaluate(() => performance.getEntriesByType('mark').filter((m) => m.name.startsWith('mmrl:')).map((m) => `${m.name.slice(5)} ${Math.round(m.startTime)}`));
   const ms = (k) => Math.round(timings[k]);
