@@ -116,12 +116,20 @@ test('the crowd: a click on a member inspects it - its last search as the worker
   await h(() => window.__mmrl.simulate(0.5));
   const b = await check();
   assert.ok(b.steps > a.steps, `steps ${a.steps} -> ${b.steps}`);
-  await screenshot(page, 'crowd-inspector');
-  // The panel's selector picks another member.
-  const j = (i + 7) % 50;
+  // The panel's selector picks another member: the one nearest the middle of the screen, where the
+  // camera then zooms in for the screenshot (its ghosts beside it).
+  const middle = await h(() => {
+    const d = (i) => { const p = window.__mmrl.memberScreen(i); return Math.hypot(p.x - 550, p.y - 350); };
+    return Array.from({ length: window.__mmrl.stats().agents }, (_, i) => i).sort((a, b) => d(a) - d(b))[0];
+  });
+  const j = middle === i ? (i + 1) % 50 : middle;
   await h((j) => window.__mmrl.selectMember(j), j);
   await page.waitForFunction((j) => window.__mmrl.inspection?.member === j, j, { timeout: 10000 });
   assert.equal((await h(() => window.__mmrl.workerInspection())).frame, await h(() => window.__mmrl.inspection.frame));
+  await page.mouse.move(550, 350);
+  for (let k = 0; k < 4; k++) { await page.mouse.wheel(0, -800); await page.waitForTimeout(300); }
+  await page.waitForTimeout(2000);
+  await screenshot(page, 'crowd-inspector');
   assert.deepEqual(problems, []);
   await page.close();
 });
