@@ -244,11 +244,10 @@ val step_sensor(const CharacterHandle& h) {
     const SensorConfig* c = ch.sensor_config();
     const auto& o = ch.step_observation();
     if (!c || o.empty()) return val::null();
-    int begin = -1;
-    for (const auto& slice : ch.observation_layout().slices)
-      if (slice.name == "sensor") begin = slice.begin;
-    if (begin < 0 || begin + c->size() > static_cast<int>(o.size()))
+    const ObservationLayout::Slice* slice = ch.observation_layout().find("sensor");
+    if (!slice || slice->begin + c->size() > static_cast<int>(o.size()))
       throw std::logic_error("stepSensor: the observation has no sensor slice");
+    const int begin = slice->begin;
     val out = val::object();
     out.set("planes", float32_copy(o.data() + begin, c->size()));
     out.set("cells", c->cells);

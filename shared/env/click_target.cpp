@@ -16,8 +16,7 @@ struct GoalSlot {
 // Where the layout keeps the goal and by how much it scales it (ObservationLayout names both).
 GoalSlot goal_slot(const ObservationLayout& layout) {
   GoalSlot s;
-  for (const auto& slice : layout.slices)
-    if (slice.name == "goal" && slice.size == 2) s.begin = slice.begin;
+  if (const ObservationLayout::Slice* goal = layout.find("goal"); goal && goal->size == 2) s.begin = goal->begin;
   for (const auto& p : layout.params)
     if (p.first == "goal_obs_scale") s.scale = static_cast<float>(p.second);
   if (s.begin < 0 || !(s.scale > 0.0f))

@@ -26,6 +26,12 @@ StepInfo Env::step(const float* action) {
   return info;
 }
 
+const ObservationLayout::Slice* ObservationLayout::find(const std::string& name) const {
+  for (const Slice& s : slices)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
 std::string ObservationLayout::to_json() const {
   using json_text::number;
   using json_text::quote;

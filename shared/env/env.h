@@ -43,6 +43,7 @@ struct ObservationLayout {
   // Numbers a consumer needs to rebuild the observation (e.g. goal_obs_scale); written as "params".
   std::vector<std::pair<std::string, double>> params;
   int size() const { return slices.empty() ? 0 : slices.back().begin + slices.back().size; }
+  const Slice* find(const std::string& name) const;  // nullptr if the layout has no slice of that name
   std::string to_json() const;
 };
 
