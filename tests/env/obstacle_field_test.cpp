@@ -2,10 +2,36 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "shared/env/obstacle_hash.h"
 
 using namespace mmrl;
+
+namespace {
+
+// 3000 random points around `centre` (also outside the arena): the hash's point and disc queries agree
+// with brute force. Returns how many points lay inside a disc.
+int check_hash_against_brute_force(const std::vector<Obstacle>& obs, const ObstacleHash& hash, const Vec2& centre,
+                                   std::mt19937_64& rng) {
+  std::uniform_real_distribution<float> u(-9.0f, 9.0f);
+  std::vector<int> found;
+  int inside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 p = centre + Vec2(u(rng), u(rng));
+    const bool brute = disc_overlaps_any(obs, p, 0.0f);
+    CHECK(hash.point_inside(p) == brute);
+    inside += brute;
+    hash.query_disc(p, 0.7f, found);
+    int expected = 0;
+    for (const Obstacle& o : obs) expected += (o.position - p).norm() < o.radius + 0.7f;
+    CHECK(static_cast<int>(found.size()) == expected);
+    CHECK((found.empty() != disc_overlaps_any(obs, p, 0.7f)));
+  }
+  return inside;
+}
+
+}  // namespace
 
 TEST_CASE("obstacles drift with constant velocity and bounce off the walls", "[env][obstacles]") {
   std::vector<Obstacle> obs(1);
@@ -70,21 +96,7 @@ TEST_CASE("hash queries agree with brute force", "[env][obstacles]") {
   const auto obs = spawn_obstacles(c, 1.0f, Vec2::Zero(), Vec2(2.0f, 2.0f), rng);
   ObstacleHash hash;
   hash.build(obs, c.arena, 1.2f);
-  std::uniform_real_distribution<float> u(-9.0f, 9.0f);  // also outside the arena
-  std::vector<int> found;
-  int inside = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const Vec2 p(u(rng), u(rng));
-    const bool brute = disc_overlaps_any(obs, p, 0.0f);
-    CHECK(hash.point_inside(p) == brute);
-    inside += brute;
-    hash.query_disc(p, 0.7f, found);
-    int expected = 0;
-    for (const Obstacle& o : obs) expected += (o.position - p).norm() < o.radius + 0.7f;
-    CHECK(static_cast<int>(found.size()) == expected);
-    CHECK((found.empty() != disc_overlaps_any(obs, p, 0.7f)));
-  }
-  CHECK(inside > 100);  // the test saw occupied points, not only free ones
+  CHECK(check_hash_against_brute_force(obs, hash, Vec2::Zero(), rng) > 100);  // occupied points too, not only free ones
 }
 
 TEST_CASE("an arena off the origin: spawn around its centre, bounce off its walls, hash agrees with brute force",
@@ -111,18 +123,5 @@ TEST_CASE("an arena off the origin: spawn around its centre, bounce off its wall
   CHECK(beyond_origin_walls);
   ObstacleHash hash;
   hash.build(obs, c.arena, 1.2f, centre);
-  std::uniform_real_distribution<float> u(-9.0f, 9.0f);  // also outside the arena
-  std::vector<int> found;
-  int inside = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const Vec2 p = centre + Vec2(u(rng), u(rng));
-    const bool brute = disc_overlaps_any(obs, p, 0.0f);
-    CHECK(hash.point_inside(p) == brute);
-    inside += brute;
-    hash.query_disc(p, 0.7f, found);
-    int brute_near = 0;
-    for (const Obstacle& o : obs) brute_near += (o.position - p).norm() < o.radius + 0.7f;
-    CHECK(static_cast<int>(found.size()) == brute_near);
-  }
-  CHECK(inside > 100);
+  CHECK(check_hash_against_brute_force(obs, hash, centre, rng) > 100);
 }
