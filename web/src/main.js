@@ -572,6 +572,8 @@ function draw(dt) {
 
 // The inspector: the last search's query against the matched frame, cost per block, and the next best
 // candidates as ghost poses where the character stands.
+// An inspection's candidates as plain numbers (the test hook's copy of what the inspector shows).
+const candidateList = (info) => info.candidates.map((c) => ({ frame: c.frame, cost: c.cost, blocks: Array.from(c.blocks) }));
 let inspected = -1;
 function drawInspector(a0) {
   const on = settings.inspector && world.mode !== 'crowd';
@@ -587,7 +589,7 @@ function drawInspector(a0) {
     inspected = stamp;
     inspector.set(info, Array.from(world.db.feature(a0.frame)), a0.frame, Array.from(a0.ch.frameBlocks(a0.frame)));
   }
-  hook.inspection = { frame: a0.frame, candidates: info.candidates.map((c) => ({ frame: c.frame, cost: c.cost, blocks: Array.from(c.blocks) })) };
+  hook.inspection = { frame: a0.frame, candidates: candidateList(info) };
 }
 
 // The crowd member inspected, with its last search as the worker sent it (null: none, or not yet).
@@ -607,7 +609,7 @@ function drawMemberInspector(c) {
     ghosts.setSkins(info.ghosts.subarray(world.db.joints() * 12));  // candidates 2..k (the first is what plays)
     ghosts.setCount(info.candidates.length - 1);
     inspector.set(info, Array.from(info.feature), info.frame, Array.from(info.blocks), `member ${i}, `);
-    hook.inspection = { member: i, frame: info.frame, steps: info.steps, query: Array.from(info.query), candidates: info.candidates.map((k) => ({ frame: k.frame, cost: k.cost, blocks: Array.from(k.blocks) })) };
+    hook.inspection = { member: i, frame: info.frame, steps: info.steps, query: Array.from(info.query), candidates: candidateList(info) };
   }
   const yaw = r[4 * i + 2] - info.root[2], cos = Math.cos(yaw), sin = Math.sin(yaw);
   ghosts.mesh.rotation.y = yaw;
