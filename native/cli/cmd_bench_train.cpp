@@ -118,10 +118,10 @@ SeedRun run_seed(const ppo::PpoConfig& c, const Database& db, const SearchIndex&
                  const std::shared_ptr<ppo::Communicator>& comm) {
   const bool evaluates = !comm || comm->rank() == 0;
   const int envs = comm ? ppo::rank_envs(c, comm->world_size()) : c.num_envs;
-  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, envs), comm);
+  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, envs, ppo::task_options(c)), comm);
   trainer.synchronize();
   std::unique_ptr<tasks::BatchEnv> eval_env;
-  if (evaluates) eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes);
+  if (evaluates) eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes, ppo::task_options(c));
   const eval::Controller mean_policy = [&](tasks::BatchEnv&, const float* obs, int n, float* act) {
     trainer.act_mean(obs, n, act);
   };

@@ -23,6 +23,7 @@
 #include "native/eval/full_pose_env.h"
 #include "shared/env/click_target.h"
 #include "shared/env/curriculum.h"
+#include "shared/env/obstacle_env.h"
 #include "shared/io/atomic_file.h"
 #include "shared/quality/captured_reference.h"
 #include "shared/quality/quality_format.h"
@@ -42,7 +43,48 @@ struct EvalArgs {
   uint64_t seed = 1000003;  // the trainer's default eval_seed
   bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
   cli::ClickRuleOptions click;  // plane: the page's click rules, as the policy's goal is presented and in quality episodes
+  ObstacleFieldConfig scene;    // obstacles: the discs (a policy plays in the scene it was trained in)
 };
+
+// The observation layout the policy must have. Its scene parameters (disc count, arena) name the scene it was
+// trained in; they do not change what it observes, so an obstacle policy may be played in another scene (said
+// on stdout): the comparison then takes them from the policy, everything else from the env.
+std::string layout_to_check(const onnx_policy::OnnxPolicy& policy, const std::string& env, const tasks::TaskOptions& options,
+                            const std::string& env_layout) {
+  if (env != "obstacles" || policy.metadata().env != env) return env_layout;
+  const nlohmann::json trained = nlohmann::json::parse(policy.metadata().observation_layout_json, nullptr, false);
+  if (trained.is_discarded() || !trained.contains("params")) return env_layout;
+  const auto& p = trained["params"];
+  const ObstacleFieldConfig& scene = options.field;
+  ObstacleEnvConfig c;
+  c.field = scene;
+  c.clearance = options.clearance;
+  if (p.contains("obstacle_count") && p["obstacle_count"].is_number()) c.field.count = p["obstacle_count"].get<int>();
+  if (p.contains("arena") && p["arena"].is_number()) c.field.arena = p["arena"].get<float>();
+  if (c.field.count == scene.count && c.field.arena == scene.arena) return env_layout;
+  std::printf("policy trained with %d discs in a %.1f m arena, played with %d in %.1f m\n", c.field.count,
+              c.field.arena, scene.count, scene.arena);
+  return obstacle_observation_layout(c).to_json();
+}
+
+// The clearance rays an obstacle policy observes, from its layout's parameters (none: no rays).
+ClearanceConfig policy_clearance(const onnx_policy::OnnxPolicy& policy) {
+  ClearanceConfig c;
+  const nlohmann::json trained = nlohmann::json::parse(policy.metadata().observation_layout_json, nullptr, false);
+  if (trained.is_discarded() || !trained.contains("params") || !trained["params"].is_object()) return c;
+  const auto& p = trained["params"];
+  auto number = [&p](const std::string& key, double fallback) {
+    return p.contains(key) && p[key].is_number() ? p[key].get<double>() : fallback;
+  };
+  c.rays = static_cast<int>(number("clearance_rays", 0));
+  if (c.rays <= 0) return ClearanceConfig{};
+  c.horizon = static_cast<float>(number("clearance_horizon", c.horizon));
+  c.speeds.clear();
+  for (int j = 0; p.contains("clearance_speed_" + std::to_string(j)); ++j)
+    c.speeds.push_back(static_cast<float>(number("clearance_speed_" + std::to_string(j), 0)));
+  validate(c);  // a layout that names impossible rays is refused here, with the reason
+  return c;
+}
 
 void run_eval(const EvalArgs& a) {
   if (a.policy.empty() == a.controller.empty()) throw std::runtime_error("eval: give exactly one of --policy or --controller");
@@ -59,13 +101,17 @@ void run_eval(const EvalArgs& a) {
   const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
-  auto batch = tasks::make_task_batch(env, db, index, a.episodes, {true, false});
+  tasks::TaskOptions options;
+  options.curriculum = false;
+  options.field = a.scene;
+  if (policy && env == "obstacles") options.clearance = policy_clearance(*policy);
+  auto batch = tasks::make_task_batch(env, db, index, a.episodes, options);
   batch->set_level(kCurriculumMaxLevel);
   const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, policy != nullptr), a.click);
   eval::Controller controller;
   std::string label;
   if (policy) {
-    policy->check_compatible(env, batch->observation_layout_json(), db.id);
+    policy->check_compatible(env, layout_to_check(*policy, env, options, batch->observation_layout_json()), db.id);
     controller = eval::onnx_controller(*policy);
     label = a.policy;
     if (env == "plane")  // the page's presentation of far goals (a no-op on goals the task trains on)
@@ -85,8 +131,16 @@ void run_eval(const EvalArgs& a) {
     controller = eval::with_proposal_search(std::move(controller), search, a.noise_seed, search_log);
     label += " + search of " + std::to_string(a.proposals) + " proposals";
   }
+  std::string where = env;  // the scene too, when it is not the task's own
+  if (env == "obstacles" && (a.scene.count != ObstacleFieldConfig{}.count || a.scene.arena != ObstacleFieldConfig{}.arena ||
+                             a.scene.max_speed != ObstacleFieldConfig{}.max_speed)) {
+    char scene[128];
+    std::snprintf(scene, sizeof scene, " (%d discs, %.1f m arena, %.2f m/s)", a.scene.count, a.scene.arena,
+                  a.scene.max_speed);
+    where += scene;
+  }
   const eval::EvalResult r = eval::evaluate(*batch, controller, a.seed, batch->step_seconds());
-  std::printf("%s", eval::format_eval(label + " on " + env + " (seed " + std::to_string(a.seed) + ")", r).c_str());
+  std::printf("%s", eval::format_eval(label + " on " + where + " (seed " + std::to_string(a.seed) + ")", r).c_str());
   if (a.proposals > 0) {
     long steps = 0;
     for (int len : r.lengths) steps += len;
@@ -150,6 +204,12 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   cmd->add_option("--seed", a->seed, "episode seed (episode e starts from seed + e)")->capture_default_str()->check(mmrl::cli::any_seed());
   cmd->add_option("--env", a->env, "task (default: the policy's, else plane)");
   mmrl::cli::add_click_rule_options(cmd, &a->click, "Experiment tools");
+  cmd->add_option("--obstacle-count", a->scene.count, "obstacles: discs in the scene (a policy's layout names the count it trained with)")
+      ->capture_default_str()->check(mmrl::cli::in_range<int>(0, 10000))->group("Experiment tools");
+  cmd->add_option("--arena", a->scene.arena, "obstacles: side of the square arena, metres")
+      ->capture_default_str()->check(mmrl::cli::in_range<float>(2.0f, 1000.0f))->group("Experiment tools");
+  cmd->add_option("--obstacle-max-speed", a->scene.max_speed, "obstacles: disc speed at level 10, m/s")
+      ->capture_default_str()->check(mmrl::cli::in_range<float>(0.0f, 100.0f))->group("Experiment tools");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();

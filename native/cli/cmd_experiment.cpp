@@ -56,11 +56,14 @@ struct SeedRun {
   double wall = 0;
 };
 
-eval::EvalResult evaluate_at_level10(const Database& db, const SearchIndex& index, const Options& o, bool hit_reward,
-                                    const eval::Controller& controller, uint64_t eval_seed) {
-  auto batch = tasks::make_task_batch("obstacles", db, index, o.eval_episodes, {hit_reward, false});
+// In the scene of `c` (its obstacle keys), with c's hit reward, at level 10.
+eval::EvalResult evaluate_at_level10(const Database& db, const SearchIndex& index, const Options& o,
+                                    const ppo::PpoConfig& c, const eval::Controller& controller) {
+  tasks::TaskOptions options = ppo::task_options(c);
+  options.curriculum = false;
+  auto batch = tasks::make_task_batch("obstacles", db, index, o.eval_episodes, options);
   batch->set_level(kCurriculumMaxLevel);
-  return eval::evaluate(*batch, controller, eval_seed, batch->step_seconds());
+  return eval::evaluate(*batch, controller, c.eval_seed, batch->step_seconds());
 }
 
 SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o, const ppo::PpoConfig& base,
@@ -75,7 +78,7 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
   ppo::validate(c);
   fs::create_directories(dir);
   io::write_file_atomic(dir + "/config.json", ppo::to_json(c) + "\n");
-  ppo::Trainer trainer(c, tasks::make_task_batch("obstacles", db, index, c.num_envs, {c.hit_reward, c.curriculum}));
+  ppo::Trainer trainer(c, tasks::make_task_batch("obstacles", db, index, c.num_envs, ppo::task_options(c)));
   ppo::RunLog log(dir, -1);
   SeedRun r;
   while (!trainer.finished()) {
@@ -94,9 +97,8 @@ SeedRun train_one(const Database& db, const SearchIndex& index, const Options& o
   w.meta.command_line = "mmrl experiment ablation (" + std::string(v.name) + ")";
   onnx_policy::export_onnx(w, dir + "/policy.onnx");
   r.eval = evaluate_at_level10(
-      db, index, o, v.hit_reward,
-      [&trainer](tasks::BatchEnv&, const float* obs, int n, float* actions) { trainer.act_mean(obs, n, actions); },
-      c.eval_seed);
+      db, index, o, c,
+      [&trainer](tasks::BatchEnv&, const float* obs, int n, float* actions) { trainer.act_mean(obs, n, actions); });
   {
     std::ostringstream e;
     e << "{\"success_ratio\":" << r.eval.success_ratio << ",\"collisions\":" << r.eval.collisions
@@ -242,7 +244,7 @@ void run_ablation(Options o, cli::RankJob& job) {
     write_band_csv(o.out + "/" + kVariants[k].name + "/curve.csv", runs);
     results.push_back(std::move(runs));
   }
-  const eval::EvalResult baseline = evaluate_at_level10(db, index, o, true, eval::baseline_controller(), base.eval_seed);
+  const eval::EvalResult baseline = evaluate_at_level10(db, index, o, base, eval::baseline_controller());
 
   std::ostringstream t;
   t << "| configuration | success ratio | collision rate | time to target (s) | level reached | training wall (s) |\n"

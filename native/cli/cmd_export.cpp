@@ -35,7 +35,7 @@ void run_export(const ExportArgs& a) {
   if (db.id != info.database_id)
     throw std::runtime_error("export: database id differs from the one " + a.run + " was trained on");
   const SearchIndex index(db);
-  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs));
+  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, c.num_envs, ppo::task_options(c)));
   trainer.load_checkpoint(checkpoint);
   onnx_policy::PolicyWeights w = trainer.policy_weights();
   w.meta.database_id = db.id;

@@ -90,7 +90,7 @@ void run_train(const TrainArgs& a, cli::RankJob& job) {
   cli::share_run(job, c, db_file, db.id);
 
   const int envs = job.comm() ? ppo::rank_envs(c, job.world_size()) : c.num_envs;
-  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, envs, {c.hit_reward, c.curriculum}), job.comm());
+  ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, envs, ppo::task_options(c)), job.comm());
   if (a.resume) trainer.load_checkpoint(checkpoint);
   if (!a.init.empty()) trainer.init_from(a.init);
   trainer.synchronize();  // the other ranks take rank 0's state (no-op in one process)
@@ -126,7 +126,9 @@ void run_train(const TrainArgs& a, cli::RankJob& job) {
   onnx_policy::export_onnx(w, policy_path);
 
   const auto policy = onnx_policy::OnnxPolicy::load(policy_path);
-  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes, {c.hit_reward, false});
+  tasks::TaskOptions eval_options = ppo::task_options(c);
+  eval_options.curriculum = false;
+  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes, eval_options);
   eval_env->set_level(10);  // obstacles: evaluated at the hardest curriculum level (no-op for plane)
   policy.check_compatible(c.env, eval_env->observation_layout_json(), db.id);
   const eval::EvalResult r =

@@ -32,7 +32,7 @@ void train_worker(RankJob& job, const std::string& db_arg, const std::string& ca
   }
   const SearchIndex index(db);
   ppo::Trainer trainer(c, tasks::make_task_batch(c.env, db, index, ppo::rank_envs(c, job.world_size()),
-                                                 {c.hit_reward, c.curriculum}),
+                                                 ppo::task_options(c)),
                        job.comm());
   trainer.synchronize();
   while (!trainer.finished()) trainer.iterate();

@@ -28,6 +28,8 @@ void for_each_field(Config& c, F&& f) {
   f("max_grad_norm", c.max_grad_norm); f("norm_adv", c.norm_adv); f("target_kl", c.target_kl);
   f("eval_episodes", c.eval_episodes); f("eval_seed", c.eval_seed); f("checkpoint_every", c.checkpoint_every);
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
+  f("obstacle_count", c.obstacle_count); f("obstacle_arena", c.obstacle_arena);
+  f("obstacle_max_speed", c.obstacle_max_speed); f("clearance_rays", c.clearance_rays);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
 }
@@ -175,6 +177,26 @@ void validate(const PpoConfig& c) {
   need(c.bc_coef >= 0 && std::isfinite(c.bc_coef), "bc_coef must be >= 0");
   need(c.bc_steps >= 0, "bc_steps must be >= 0");
   need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
+  need(c.obstacle_count <= 10000 && c.obstacle_arena <= 1000 && c.obstacle_max_speed <= 100,
+       "obstacle_count must be at most 10000, obstacle_arena at most 1000 m, obstacle_max_speed at most 100 m/s");
+  try {
+    mmrl::validate(task_options(c).field);
+    mmrl::validate(task_options(c).clearance);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("config: obstacle_count / obstacle_arena / obstacle_max_speed / clearance_rays: ") +
+                             e.what());
+  }
+}
+
+tasks::TaskOptions task_options(const PpoConfig& c) {
+  tasks::TaskOptions o;
+  o.hit_reward = c.hit_reward;
+  o.curriculum = c.curriculum;
+  o.field.count = c.obstacle_count;
+  o.field.arena = c.obstacle_arena;
+  o.field.max_speed = c.obstacle_max_speed;
+  o.clearance.rays = c.clearance_rays;
+  return o;
 }
 
 }  // namespace mmrl::ppo

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "native/tasks/task_env.h"
+
 namespace mmrl::ppo {
 
 // Upper bounds of the numeric keys and options: a thread count or a run length beyond them is refused.
@@ -51,6 +53,12 @@ struct PpoConfig {
   // Obstacle task switches (the paper's ablations: --no-hit-reward, --no-curriculum).
   bool hit_reward = true;
   bool curriculum = true;
+  // The obstacle scene (ObstacleFieldConfig; docs/OBSTACLES.md): the default is the task's scene. Other values
+  // are for experiments on sparser, denser or faster scenes; a policy is evaluated in the scene it trained in.
+  int obstacle_count = 100;
+  float obstacle_arena = 16.0f;      // side of the square arena, metres
+  float obstacle_max_speed = 0.8f;   // m/s at level 10
+  int clearance_rays = 0;            // > 0: clearance rays in the observation (shared/env/clearance_sensor.h)
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading
@@ -69,5 +77,7 @@ PpoConfig load_config(const std::string& path);
 void apply_override(PpoConfig& c, const std::string& assignment);
 int64_t batch_size(const PpoConfig& c);                  // num_envs * rollout_steps
 void validate(const PpoConfig& c);                       // throws on nonsense (zero envs, ...)
+// The task switches and the obstacle scene the config asks for (make_task_batch's options).
+tasks::TaskOptions task_options(const PpoConfig& c);
 
 }  // namespace mmrl::ppo

@@ -3,6 +3,8 @@
 #include <functional>
 
 #include "native/tasks/batch_env.h"
+#include "shared/env/clearance_sensor.h"
+#include "shared/env/obstacle_field.h"
 #include "shared/search/search.h"
 
 namespace mmrl::tasks {
@@ -16,9 +18,14 @@ EnvMaker task_env_maker(const std::string& env_name, const Database& db, const S
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n);
 
-// Switches of the obstacle task (ignored by "plane"). With curriculum the batch starts at level 0
-// and BatchEnv::end_iteration promotes it; without, it stays at level 10. set_level overrides.
-struct TaskOptions { bool hit_reward = true; bool curriculum = true; };
+// Switches and scene of the obstacle task (ignored by "plane"). With curriculum the batch starts at
+// level 0 and BatchEnv::end_iteration promotes it; without, it stays at level 10. set_level overrides.
+struct TaskOptions {
+  bool hit_reward = true;
+  bool curriculum = true;
+  ObstacleFieldConfig field;  // the discs: count, arena, sizes, speed
+  ClearanceConfig clearance;  // rays > 0: clearance rays in the observation
+};
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options);
 

@@ -1,9 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <utility>
 
 #include "native/ppo/ppo_config.h"
+#include "shared/db/database_sources.h"
+#include "shared/env/curriculum.h"
+#include "shared/env/obstacle_env.h"
 #include "test_paths.h"
 
 using namespace mmrl::ppo;
@@ -50,4 +55,41 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
 TEST_CASE("configs/plane.json is the built-in default", "[ppo][config]") {
   const PpoConfig file = load_config(mmrl::test::source_dir() + "/configs/plane.json");
   CHECK(to_json(file) == to_json(PpoConfig{}));
+}
+
+TEST_CASE("the obstacle scene keys reach the task's envs and are checked", "[ppo][config][obstacles]") {
+  PpoConfig c;
+  apply_override(c, "obstacle_count=37");
+  apply_override(c, "obstacle_arena=24");
+  apply_override(c, "obstacle_max_speed=1.6");
+  CHECK(config_from_json(to_json(c)).obstacle_count == 37);
+  const mmrl::tasks::TaskOptions o = task_options(c);
+  CHECK(o.field.count == 37);
+  CHECK(o.field.arena == 24.0f);
+  CHECK(o.field.max_speed == Approx(1.6f));
+
+  const mmrl::Database db = mmrl::build_default_database(7, 1.0, true);
+  const mmrl::SearchIndex index(db);
+  auto batch = mmrl::tasks::make_task_batch("obstacles", db, index, 4, o);
+  batch->set_level(mmrl::kCurriculumMaxLevel);
+  std::vector<float> obs(static_cast<size_t>(4 * batch->observation_size()));
+  batch->reset(5, obs.data());
+  const auto* env = dynamic_cast<const mmrl::ObstacleEnv*>(batch->env(0));
+  REQUIRE(env != nullptr);
+  CHECK(env->obstacles().size() == 37u);
+  float fastest = 0.0f;
+  for (const mmrl::Obstacle& d : env->obstacles()) {
+    CHECK(std::abs(d.position.x()) <= 12.0f);  // inside the 24 m arena centred on the start
+    CHECK(std::abs(d.position.y()) <= 12.0f);
+    fastest = std::max(fastest, d.velocity.norm());
+  }
+  CHECK(fastest > 0.8f);  // the default scene's cap, exceeded at 1.6 m/s over 37 draws
+  CHECK(fastest <= 1.6f + 1e-4f);
+  // The observation layout names the count the policy was trained with.
+  CHECK(batch->observation_layout_json().find("\"obstacle_count\":37") != std::string::npos);
+
+  PpoConfig bad;
+  CHECK_THROWS_WITH(apply_override(bad, "obstacle_count=-1"), Catch::Contains("obstacle_count"));
+  CHECK_THROWS_WITH(apply_override(bad, "obstacle_arena=0"), Catch::Contains("arena must be > 0"));
+  CHECK_THROWS_WITH(apply_override(bad, "obstacle_max_speed=1e9"), Catch::Contains("obstacle_max_speed"));
 }
