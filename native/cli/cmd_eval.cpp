@@ -58,32 +58,12 @@ std::string layout_to_check(const onnx_policy::OnnxPolicy& policy, const std::st
   const ObstacleFieldConfig& scene = options.field;
   ObstacleEnvConfig c;
   c.field = scene;
-  c.clearance = options.clearance;
   if (p.contains("obstacle_count") && p["obstacle_count"].is_number()) c.field.count = p["obstacle_count"].get<int>();
   if (p.contains("arena") && p["arena"].is_number()) c.field.arena = p["arena"].get<float>();
   if (c.field.count == scene.count && c.field.arena == scene.arena) return env_layout;
   std::printf("policy trained with %d discs in a %.1f m arena, played with %d in %.1f m\n", c.field.count,
               c.field.arena, scene.count, scene.arena);
   return obstacle_observation_layout(c).to_json();
-}
-
-// The clearance rays an obstacle policy observes, from its layout's parameters (none: no rays).
-ClearanceConfig policy_clearance(const onnx_policy::OnnxPolicy& policy) {
-  ClearanceConfig c;
-  const nlohmann::json trained = nlohmann::json::parse(policy.metadata().observation_layout_json, nullptr, false);
-  if (trained.is_discarded() || !trained.contains("params") || !trained["params"].is_object()) return c;
-  const auto& p = trained["params"];
-  auto number = [&p](const std::string& key, double fallback) {
-    return p.contains(key) && p[key].is_number() ? p[key].get<double>() : fallback;
-  };
-  c.rays = static_cast<int>(number("clearance_rays", 0));
-  if (c.rays <= 0) return ClearanceConfig{};
-  c.horizon = static_cast<float>(number("clearance_horizon", c.horizon));
-  c.speeds.clear();
-  for (int j = 0; p.contains("clearance_speed_" + std::to_string(j)); ++j)
-    c.speeds.push_back(static_cast<float>(number("clearance_speed_" + std::to_string(j), 0)));
-  validate(c);  // a layout that names impossible rays is refused here, with the reason
-  return c;
 }
 
 void run_eval(const EvalArgs& a) {
@@ -104,7 +84,6 @@ void run_eval(const EvalArgs& a) {
   tasks::TaskOptions options;
   options.curriculum = false;
   options.field = a.scene;
-  if (policy && env == "obstacles") options.clearance = policy_clearance(*policy);
   auto batch = tasks::make_task_batch(env, db, index, a.episodes, options);
   batch->set_level(kCurriculumMaxLevel);
   const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, policy != nullptr), a.click);
@@ -206,8 +185,8 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   mmrl::cli::add_click_rule_options(cmd, &a->click, "Experiment tools");
   cmd->add_option("--obstacle-count", a->scene.count, "obstacles: discs in the scene (a policy's layout names the count it trained with)")
       ->capture_default_str()->check(mmrl::cli::in_range<int>(0, 10000))->group("Experiment tools");
-  cmd->add_option("--arena", a->scene.arena, "obstacles: side of the square arena, metres")
-      ->capture_default_str()->check(mmrl::cli::in_range<float>(2.0f, 1000.0f))->group("Experiment tools");
+  cmd->add_option("--arena", a->scene.arena, "obstacles: side of the square arena, metres (it holds the 10 m goal square)")
+      ->capture_default_str()->check(mmrl::cli::in_range<float>(10.0f, 1000.0f))->group("Experiment tools");
   cmd->add_option("--obstacle-max-speed", a->scene.max_speed, "obstacles: disc speed at level 10, m/s")
       ->capture_default_str()->check(mmrl::cli::in_range<float>(0.0f, 100.0f))->group("Experiment tools");
   cmd->add_option("--db", a->db, "database file (default: synthesized seed 1, 4 min, mirrored; cached)")

@@ -29,7 +29,7 @@ void for_each_field(Config& c, F&& f) {
   f("eval_episodes", c.eval_episodes); f("eval_seed", c.eval_seed); f("checkpoint_every", c.checkpoint_every);
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
   f("obstacle_count", c.obstacle_count); f("obstacle_arena", c.obstacle_arena);
-  f("obstacle_max_speed", c.obstacle_max_speed); f("clearance_rays", c.clearance_rays);
+  f("obstacle_max_speed", c.obstacle_max_speed);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
 }
@@ -181,10 +181,8 @@ void validate(const PpoConfig& c) {
        "obstacle_count must be at most 10000, obstacle_arena at most 1000 m, obstacle_max_speed at most 100 m/s");
   try {
     mmrl::validate(task_options(c).field);
-    mmrl::validate(task_options(c).clearance);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("config: obstacle_count / obstacle_arena / obstacle_max_speed / clearance_rays: ") +
-                             e.what());
+    throw std::runtime_error(std::string("config: obstacle_count / obstacle_arena / obstacle_max_speed: ") + e.what());
   }
 }
 
@@ -195,7 +193,6 @@ tasks::TaskOptions task_options(const PpoConfig& c) {
   o.field.count = c.obstacle_count;
   o.field.arena = c.obstacle_arena;
   o.field.max_speed = c.obstacle_max_speed;
-  o.clearance.rays = c.clearance_rays;
   return o;
 }
 

@@ -58,7 +58,6 @@ struct PpoConfig {
   int obstacle_count = 100;
   float obstacle_arena = 16.0f;      // side of the square arena, metres
   float obstacle_max_speed = 0.8f;   // m/s at level 10
-  int clearance_rays = 0;            // > 0: clearance rays in the observation (shared/env/clearance_sensor.h)
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading

@@ -119,7 +119,6 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
     ObstacleEnvConfig config;
     config.hit_reward = options.hit_reward;
     config.field = options.field;
-    config.clearance = options.clearance;
     return std::make_unique<CurriculumBatch>(db, index, n, config, options.curriculum);
   }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);

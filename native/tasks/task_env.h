@@ -3,7 +3,6 @@
 #include <functional>
 
 #include "native/tasks/batch_env.h"
-#include "shared/env/clearance_sensor.h"
 #include "shared/env/obstacle_field.h"
 #include "shared/search/search.h"
 
@@ -24,7 +23,6 @@ struct TaskOptions {
   bool hit_reward = true;
   bool curriculum = true;
   ObstacleFieldConfig field;  // the discs: count, arena, sizes, speed
-  ClearanceConfig clearance;  // rays > 0: clearance rays in the observation
 };
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options);

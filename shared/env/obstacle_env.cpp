@@ -28,7 +28,6 @@ const ObstacleEnvConfig& checked(const ObstacleEnvConfig& c) {
   curriculum_level(c.level);
   validate(c.field);
   validate(c.sensor);
-  validate(c.clearance);
   if (!(curriculum_level(kCurriculumMaxLevel).goal_area <= c.field.arena))
     fail("the arena must hold the largest goal area (10 m)");
   return c;
@@ -48,11 +47,6 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
     sensor_text += "; then one occupancy plane per sensor_lookahead_j (seconds): the same grid, in the root frame "
                    "now, over the obstacles moved on by their velocity for that time (bouncing off the walls)";
   l.slices.push_back({"sensor", feature::kCharacterDims + 2, c.sensor.size(), sensor_text});
-  if (c.clearance.size() > 0)
-    l.slices.push_back({"clearance", feature::kCharacterDims + 2 + c.sensor.size(), c.clearance.size(),
-                        "clearance[s * clearance_rays + k] = 1 - t / clearance_horizon, t the first time a character "
-                        "walking straight at clearance_speed_s along heading 2 pi k / clearance_rays (from forward "
-                        "towards left) would touch a disc moving on at its velocity; last: standing still"});
   l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
   l.params.push_back({"step_seconds", c.step_seconds});
   l.params.push_back({"success_radius", c.success_radius});
@@ -66,12 +60,6 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
   l.params.push_back({"character_radius", c.character_radius});
   l.params.push_back({"obstacle_count", c.field.count});
   l.params.push_back({"arena", c.field.arena});
-  if (c.clearance.size() > 0) {
-    l.params.push_back({"clearance_rays", c.clearance.rays});
-    l.params.push_back({"clearance_horizon", c.clearance.horizon});
-    for (size_t j = 0; j < c.clearance.speeds.size(); ++j)
-      l.params.push_back({"clearance_speed_" + std::to_string(j), c.clearance.speeds[j]});
-  }
   return l;
 }
 
@@ -188,11 +176,6 @@ void ObstacleEnv::sense(float* out) const {
 void ObstacleEnv::observe(float* obs) const {
   observe_character_and_goal(obs, config_.goal_obs_scale);
   sense(obs + feature::kCharacterDims + 2);
-  if (config_.clearance.size() > 0) {
-    const SensorFrame s = sensor_frame();
-    sense_clearance(config_.clearance, obstacles_, s.root, s.forward, s.left, config_.character_radius,
-                    obs + feature::kCharacterDims + 2 + config_.sensor.size());
-  }
 }
 
 bool ObstacleEnv::begin_step(const float* action, float* query27, StepInfo& info) {

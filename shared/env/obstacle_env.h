@@ -2,7 +2,6 @@
 // The moving-obstacles target-location task of the paper: the plane task plus 100 drifting
 // discs, a local occupancy sensor in the observation, collisions that end the episode and a
 // reward for trajectories that stay clear of the obstacles.
-#include "shared/env/clearance_sensor.h"
 #include "shared/env/curriculum.h"
 #include "shared/env/obstacle_hash.h"
 #include "shared/env/goal_task.h"
@@ -24,7 +23,6 @@ struct ObstacleEnvConfig {
   float hash_cell = 1.2f;          // spatial hash cell, metres
   ObstacleFieldConfig field;
   SensorConfig sensor;
-  ClearanceConfig clearance;       // rays > 0: the clearance slice after the sensor (clearance_sensor.h)
   MatcherConfig matcher = plane_env_default_matcher();
 };
 

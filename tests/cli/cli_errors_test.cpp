@@ -60,6 +60,9 @@ TEST_CASE("overflowing or out-of-range numbers are refused, not clamped or wrapp
   refused({"eval", "--controller", "baseline", "--episodes", "2000000000"}, "--episodes: '2000000000' is not a number in 1..100000");
   refused({"eval", "--controller", "baseline", "--action-noise", "nan"}, "--action-noise: 'nan' is not a number");
   refused({"eval", "--controller", "planner", "--planner-speeds", "1,inf"}, "--planner-speeds: 'inf'");
+  refused({"eval", "--controller", "baseline", "--env", "obstacles", "--arena", "5"}, "--arena: '5' is not a number in 10");
+  refused({"eval", "--controller", "baseline", "--env", "obstacles", "--obstacle-count", "-3"}, "--obstacle-count");
+  refused({"train", "--env", "obstacles", "--set", "obstacle_count=-1", "--out", out}, "count must be >= 0");
   refused({"db", "build", "--synth", "--minutes", "1e9", "--out", out + ".mmrldb"}, "--minutes");
   refused({"bench", "search", "--frames", "4000000000"}, "--frames");
 }
@@ -89,4 +92,28 @@ TEST_CASE("db build refuses BVH files no task can use, and broken ones without c
   refused({"db", "build", "--bvh", corpus + "tiny_frame_time.bvh", "--out", dir + "/y.mmrldb"}, "frame time of 0.0001..1 s");
   refused({"db", "build", "--bvh", corpus + "huge_frame_time.bvh", "--out", dir + "/y.mmrldb"}, "frame time of 0.0001..1 s");
   CHECK_FALSE(fs::exists(dir + "/y.mmrldb"));
+}
+
+TEST_CASE("an obstacle policy names the scene it trained in and plays in another when asked", "[cli][obstacles]") {
+  const std::string dir = test::scratch("scene_policy");
+  const test::RunResult t = test::run_cli({"train", "--env", "obstacles", "--steps", "256", "--threads", "1", "--quiet",
+                                           "--set", "num_envs=8", "--set", "rollout_steps=16", "--set", "teacher=",
+                                           "--set", "eval_episodes=4", "--set", "obstacle_count=30", "--db", small_db(),
+                                           "--out", dir});
+  INFO(t.output);
+  REQUIRE(t.exit_code == 0);
+  const std::string policy = dir + "/policy.onnx";
+  // In its own scene: no notice.
+  const test::RunResult own = test::run_cli({"eval", "--policy", policy, "--episodes", "4", "--obstacle-count", "30",
+                                             "--db", small_db()});
+  INFO(own.output);
+  CHECK(own.exit_code == 0);
+  CHECK_THAT(own.output, Catch::Contains("30 discs, 16.0 m arena"));
+  CHECK_THAT(own.output, !Catch::Contains("policy trained with"));
+  // In the task's default scene: played, and said so.
+  const test::RunResult other = test::run_cli({"eval", "--policy", policy, "--episodes", "4", "--db", small_db()});
+  INFO(other.output);
+  CHECK(other.exit_code == 0);
+  CHECK_THAT(other.output, Catch::Contains("policy trained with 30 discs in a 16.0 m arena, played with 100 in 16.0 m"));
+  CHECK_THAT(other.output, Catch::Contains("success ratio"));
 }

@@ -88,8 +88,8 @@ TEST_CASE("the obstacle scene keys reach the task's envs and are checked", "[ppo
   // The observation layout names the count the policy was trained with.
   CHECK(batch->observation_layout_json().find("\"obstacle_count\":37") != std::string::npos);
 
-  PpoConfig bad;
-  CHECK_THROWS_WITH(apply_override(bad, "obstacle_count=-1"), Catch::Contains("obstacle_count"));
-  CHECK_THROWS_WITH(apply_override(bad, "obstacle_arena=0"), Catch::Contains("arena must be > 0"));
-  CHECK_THROWS_WITH(apply_override(bad, "obstacle_max_speed=1e9"), Catch::Contains("obstacle_max_speed"));
+  PpoConfig bad_count, bad_arena, bad_speed;  // apply_override validates after assigning: one config per check
+  CHECK_THROWS_WITH(apply_override(bad_count, "obstacle_count=-1"), Catch::Contains("count must be >= 0"));
+  CHECK_THROWS_WITH(apply_override(bad_arena, "obstacle_arena=0"), Catch::Contains("arena must be > 0"));
+  CHECK_THROWS_WITH(apply_override(bad_speed, "obstacle_max_speed=1e9"), Catch::Contains("obstacle_max_speed"));
 }
