@@ -235,8 +235,9 @@ val step_observation(const CharacterHandle& h) {
 val xz(const Vec2& v) { return float32_copy(v.data(), 2); }
 
 // What the policy senses this step: {planes: Float32Array(planes * cells * cells), the observation's sensor
-// slice, plane 0 now then one per lookahead time; cells, cellSize, forwardOffset, lookahead (s), and the
-// root frame the grid lies in: root, forward, left (world x, z)}; null before the episode's first act and
+// slice, plane 0 now then one per lookahead time; cells, cellSize, forwardOffset, lookahead (s), centres
+// (Float32Array(2 * cells * cells): cell k's centre (x left, z forward) in the root frame), and the root
+// frame the grid lies in: root, forward, left (world x, z)}; null before the episode's first act and
 // in the plane task.
 val step_sensor(const CharacterHandle& h) {
   return guard([&] {
@@ -253,6 +254,16 @@ val step_sensor(const CharacterHandle& h) {
     out.set("cells", c->cells);
     out.set("cellSize", c->cell_size);
     out.set("forwardOffset", c->forward_offset);
+    // Cell centres in the root frame from the core (sensor_cell_center), so the view never re-derives them.
+    std::vector<float> centres;
+    centres.reserve(static_cast<size_t>(2 * c->cells * c->cells));
+    for (int row = 0; row < c->cells; ++row)
+      for (int col = 0; col < c->cells; ++col) {
+        const Vec2 p = sensor_cell_center(*c, row, col);
+        centres.push_back(p.x());
+        centres.push_back(p.y());
+      }
+    out.set("centres", float32_copy(centres.data(), centres.size()));
     out.set("lookahead", float32_copy(c->lookahead.data(), c->lookahead.size()));
     const ObstacleEnv::SensorFrame& f = ch.step_sensor_frame();
     out.set("root", xz(f.root));

@@ -108,12 +108,14 @@ test('stepSensor reports the sensor planes the policy was fed, laid where they w
     assert.deepEqual(Array.from(s.planes), fed.slice(slice.begin, slice.begin + slice.size));
     assert.equal(s.planes.length, 4 * s.cells * s.cells, 'now and 3 predicted planes');
     assert.deepEqual(Array.from(s.lookahead), [0.5, 1, 1.5]);
+    assert.equal(s.centres.length, 2 * s.cells * s.cells);
     // Plane 0 against the discs as they stood when sensed: a full cell's centre lies inside a disc, an
     // empty cell's centre (one of its subsamples) inside none.
     const mid = (s.cells - 1) / 2;
     for (let k = 0; k < s.cells * s.cells; k++) {
       const row = Math.floor(k / s.cells), col = k % s.cells;
-      const x = (col - mid) * s.cellSize, z = (row - mid) * s.cellSize + s.forwardOffset;
+      const x = (col - mid) * s.cellSize, z = (row - mid) * s.cellSize + s.forwardOffset;  // docs/OBSTACLES.md
+      assert.ok(Math.abs(s.centres[2 * k] - x) < 1e-6 && Math.abs(s.centres[2 * k + 1] - z) < 1e-6, `cell ${k}: centre`);
       const wx = s.root[0] + s.left[0] * x + s.forward[0] * z, wz = s.root[1] + s.left[1] * x + s.forward[1] * z;
       const inside = before.some((o) => Math.hypot(o.x - wx, o.z - wz) < o.r);
       if (s.planes[k] === 1) { full++; assert.ok(inside, `step ${t} cell ${k}: full, its centre in no disc`); }

@@ -46,7 +46,7 @@ export function createSensorOverlay(scene) {
     if (mesh) { group.remove(mesh, border); mesh.geometry.dispose(); border.geometry.dispose(); }
     n = s.cells * s.cells;
     planes = s.planes.length / n;
-    const count = planes * n, mid = (s.cells - 1) / 2;
+    const count = planes * n;
     const geo = new THREE.PlaneGeometry(1, 1).rotateX(-Math.PI / 2);
     const tint = new Float32Array(3 * count), strength = new Float32Array(count), c = new THREE.Color();
     values.attr = new THREE.InstancedBufferAttribute(new Float32Array(count), 1);
@@ -63,10 +63,10 @@ export function createSensorOverlay(scene) {
       const q = planes - 1 - p;  // draw slot block of plane p
       c.setHex(PLANE_COLORS[Math.min(p, PLANE_COLORS.length - 1)]);
       for (let k = 0; k < n; k++) {
-        const i = q * n + k, row = Math.floor(k / s.cells), col = k % s.cells;
-        // Cell centre in the root frame (shared/env/sensor.h): x left, z forward; a hair higher per plane.
+        const i = q * n + k;
+        // Cell centre in the root frame as the core computes it: x left, z forward; a hair higher per plane.
         m.makeScale(GAP * s.cellSize, 1, GAP * s.cellSize)
-          .setPosition((col - mid) * s.cellSize, 0.012 + 0.002 * q, (row - mid) * s.cellSize + s.forwardOffset);
+          .setPosition(s.centres[2 * k], 0.012 + 0.002 * q, s.centres[2 * k + 1]);
         mesh.setMatrixAt(i, m);
         c.toArray(tint, 3 * i);
         strength[i] = PLANE_ALPHA[Math.min(p, PLANE_ALPHA.length - 1)];
