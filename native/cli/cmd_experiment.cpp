@@ -41,6 +41,7 @@ struct Options {
   int seeds = 1, eval_episodes = 200, threads = 2;
   bool is_short = false, with_teacher = false;
   std::string out = "runs/ablation", config, db, cache = "runs/.cache";
+  std::vector<std::string> sets;  // config overrides (key=value), e.g. another obstacle scene
   cli::DistArgs dist;  // the 3 x seeds runs spread over the job's ranks
 };
 
@@ -213,6 +214,7 @@ void run_ablation(Options o, cli::RankJob& job) {
   if (config.empty() && fs::exists("configs/obstacles.json")) config = "configs/obstacles.json";
   if (!config.empty()) base = ppo::load_config(config);
   else base.rollout_steps = 64;  // longer than the plane default: episodes at level 10 take ~30 steps
+  for (const std::string& s : o.sets) ppo::apply_override(base, s);
   // The paper's ablation is about PPO's hit reward and curriculum: the teacher is off unless asked for.
   if (!o.with_teacher) base.teacher.clear();
   const auto t0 = Clock::now();
@@ -263,7 +265,11 @@ void run_ablation(Options o, cli::RankJob& job) {
   const double total = std::chrono::duration<double>(Clock::now() - t0).count();
   std::ostringstream md;
   md << "# Obstacle task ablation\n\n" << o.seeds << " seed(s) x " << o.steps << " env steps per configuration; "
-     << "teacher " << (base.teacher.empty() ? "off" : base.teacher) << "; "
+     << "teacher " << (base.teacher.empty() ? "off" : base.teacher) << "; scene " << base.obstacle_count
+     << " discs in a " << fmt("%.1f", base.obstacle_arena) << " m arena at up to " << fmt("%.2f", base.obstacle_max_speed)
+     << " m/s; ";
+  for (const std::string& s : o.sets) md << "`--set " << s << "`; ";
+  md
      << o.eval_episodes << " fixed evaluation episodes at level 10 (eval seed " << base.eval_seed
      << "), deterministic policy (action mean). Wall time of the whole experiment: " << fmt("%.0f", total)
      << " s.\n\n" << t.str() << "\n![ablation](ablation.png)\n";
@@ -294,6 +300,8 @@ mmrl::cli::Registrar reg("experiment", [](CLI::App& app) {
   cmd->add_option("--threads", o->threads, "teacher worker threads")->capture_default_str()->check(mmrl::cli::in_range<int>(1, ppo::kMaxThreads));
   cmd->add_option("--config", o->config, "PPO config (default configs/obstacles.json when present)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--set", o->sets,
+                  "override a config key for every run: --set key=value (repeatable; e.g. obstacle_max_speed=1.6)");
   cmd->add_option("--db", o->db, "database file (default: the training default, cached)")->check(CLI::ExistingFile);
   cmd->add_option("--cache", o->cache, "cache of the default database")->capture_default_str();
   cli::add_dist_options(cmd, o->dist);

@@ -117,3 +117,18 @@ TEST_CASE("an obstacle policy names the scene it trained in and plays in another
   CHECK_THAT(other.output, Catch::Contains("policy trained with 30 discs in a 16.0 m arena, played with 100 in 16.0 m"));
   CHECK_THAT(other.output, Catch::Contains("success ratio"));
 }
+
+TEST_CASE("experiment ablation takes config overrides for every run and names the scene", "[cli][obstacles]") {
+  const std::string dir = test::scratch("ablation_set");
+  const test::RunResult r = test::run_cli({"experiment", "ablation", "--steps", "128", "--seeds", "1", "--threads", "1",
+                                           "--eval-episodes", "2", "--set", "obstacle_count=30", "--set", "num_envs=8",
+                                           "--set", "rollout_steps=16", "--db", small_db(), "--out", dir});
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const char* v : {"ours", "no_hit_reward", "no_curriculum"}) {
+    const std::string config = test::read_text(dir + "/" + v + "/seed1/config.json");
+    CHECK_THAT(config, Catch::Contains("\"obstacle_count\": 30"));
+  }
+  CHECK_THAT(test::read_text(dir + "/results.md"), Catch::Contains("scene 30 discs in a 16.0 m arena"));
+  refused({"experiment", "ablation", "--steps", "128", "--set", "nope=1", "--out", dir + "-bad"}, "unknown key 'nope'");
+}
