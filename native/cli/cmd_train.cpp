@@ -119,6 +119,20 @@ void run_train(const TrainArgs& a, cli::RankJob& job) {
   trainer.save_checkpoint(checkpoint);
   progress.finish(last);
 
+  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes, {c.hit_reward, false});
+  eval_env->set_level(10);  // obstacles: evaluated at the hardest curriculum level (no-op for plane)
+  if (c.encoder != "mlp") {
+    // An experiment's network with no ONNX export yet: the same fixed episodes, played by the
+    // trainer's own deterministic mean (libtorch instead of the ONNX evaluator).
+    const eval::EvalResult r = eval::evaluate(
+        *eval_env, [&](tasks::BatchEnv&, const float* obs, int n, float* a) { trainer.act_mean(obs, n, a); },
+        c.eval_seed, eval_env->step_seconds());
+    std::printf("encoder %s: no policy.onnx (no export for it); evaluated the checkpoint (%lld steps, %.1f s training)\n",
+                c.encoder.c_str(), static_cast<long long>(trainer.global_step()), trainer.wall_seconds());
+    std::printf("%s", eval::format_eval("checkpoint.pt", r).c_str());
+    io::write_file_atomic(a.out + "/eval.json", eval::eval_json("checkpoint.pt", r) + "\n");
+    return;
+  }
   onnx_policy::PolicyWeights w = trainer.policy_weights();
   w.meta.database_id = db.id;
   w.meta.command_line = info.command_line;
@@ -126,8 +140,6 @@ void run_train(const TrainArgs& a, cli::RankJob& job) {
   onnx_policy::export_onnx(w, policy_path);
 
   const auto policy = onnx_policy::OnnxPolicy::load(policy_path);
-  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes, {c.hit_reward, false});
-  eval_env->set_level(10);  // obstacles: evaluated at the hardest curriculum level (no-op for plane)
   policy.check_compatible(c.env, eval_env->observation_layout_json(), db.id);
   const eval::EvalResult r =
       eval::evaluate(*eval_env, eval::onnx_controller(policy), c.eval_seed, eval_env->step_seconds());

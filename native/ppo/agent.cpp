@@ -16,13 +16,20 @@ torch::nn::Linear make_layer(int in, int out, double gain) {
 
 }  // namespace
 
-AgentImpl::AgentImpl(int obs_size, int action_size, int hidden, const std::string& activation, float init_log_std)
+AgentImpl::AgentImpl(int obs_size, int action_size, int hidden, const std::string& activation, float init_log_std,
+                     std::optional<GridShape> grid)
     : relu(activation == "relu") {
   const double g = std::sqrt(2.0);
-  actor1 = register_module("actor1", make_layer(obs_size, hidden, g));
+  int dense_in = obs_size;
+  if (grid) {
+    actor_grid = register_module("actor_grid", GridEncoder(obs_size, *grid, relu));
+    critic_grid = register_module("critic_grid", GridEncoder(obs_size, *grid, relu));
+    dense_in = actor_grid->out_size();
+  }
+  actor1 = register_module("actor1", make_layer(dense_in, hidden, g));
   actor2 = register_module("actor2", make_layer(hidden, hidden, g));
   actor_out = register_module("actor_out", make_layer(hidden, action_size, 0.01));  // near the mean action
-  critic1 = register_module("critic1", make_layer(obs_size, hidden, g));
+  critic1 = register_module("critic1", make_layer(dense_in, hidden, g));
   critic2 = register_module("critic2", make_layer(hidden, hidden, g));
   critic_out = register_module("critic_out", make_layer(hidden, 1, 1.0));
   log_std = register_parameter("log_std", torch::full({action_size}, init_log_std));
@@ -30,12 +37,14 @@ AgentImpl::AgentImpl(int obs_size, int action_size, int hidden, const std::strin
 
 torch::Tensor AgentImpl::mean(const torch::Tensor& obs) {
   auto act = [this](const torch::Tensor& x) { return relu ? torch::relu(x) : torch::tanh(x); };
-  return actor_out->forward(act(actor2->forward(act(actor1->forward(obs)))));
+  const torch::Tensor x = actor_grid ? actor_grid->forward(obs) : obs;
+  return actor_out->forward(act(actor2->forward(act(actor1->forward(x)))));
 }
 
 torch::Tensor AgentImpl::value(const torch::Tensor& obs) {
   auto act = [this](const torch::Tensor& x) { return relu ? torch::relu(x) : torch::tanh(x); };
-  return critic_out->forward(act(critic2->forward(act(critic1->forward(obs))))).squeeze(-1);
+  const torch::Tensor x = critic_grid ? critic_grid->forward(obs) : obs;
+  return critic_out->forward(act(critic2->forward(act(critic1->forward(x))))).squeeze(-1);
 }
 
 }  // namespace mmrl::ppo

@@ -20,7 +20,8 @@ void for_each_field(Config& c, F&& f) {
   f("env", c.env); f("total_steps", c.total_steps); f("seed", c.seed); f("threads", c.threads);
   f("torch_threads", c.torch_threads);
   f("num_envs", c.num_envs); f("rollout_steps", c.rollout_steps);
-  f("hidden", c.hidden); f("activation", c.activation); f("init_log_std", c.init_log_std);
+  f("hidden", c.hidden); f("activation", c.activation); f("encoder", c.encoder);
+  f("init_log_std", c.init_log_std);
   f("obs_clip", c.obs_clip);
   f("learning_rate", c.learning_rate); f("anneal_lr", c.anneal_lr); f("gamma", c.gamma);
   f("gae_lambda", c.gae_lambda); f("update_epochs", c.update_epochs); f("num_minibatches", c.num_minibatches);
@@ -162,6 +163,7 @@ void validate(const PpoConfig& c) {
   need(c.checkpoint_every >= 0 && c.checkpoint_every <= 1000000, "checkpoint_every must be in 0..1000000");
   need(c.hidden > 0, "hidden must be > 0");
   need(c.activation == "tanh" || c.activation == "relu", "activation must be \"tanh\" or \"relu\"");
+  need(c.encoder == "mlp" || c.encoder == "conv", "encoder must be \"mlp\" or \"conv\"");
   need(c.update_epochs > 0, "update_epochs must be > 0");
   need(c.num_minibatches > 0 && c.num_minibatches <= batch_size(c), "num_minibatches must be in [1, num_envs*rollout_steps]");
   need(c.learning_rate > 0, "learning_rate must be > 0");

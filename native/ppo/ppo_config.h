@@ -25,6 +25,9 @@ struct PpoConfig {
   // Networks: two hidden layers each (paper), Gaussian head with state-independent log-std.
   int hidden = 128;
   std::string activation = "tanh";  // "tanh" or "relu"
+  // How actor and critic read the observation: "mlp" = the whole vector into the dense layers;
+  // "conv" = the obstacle sensor through two 3x3 convolutions first (native/ppo/grid_encoder.h).
+  std::string encoder = "mlp";
   float init_log_std = -0.5f;
   float obs_clip = 10.0f;        // normalized observations are clipped to +-obs_clip (0: off)
 

@@ -496,7 +496,9 @@ Trainer::Trainer(const PpoConfig& config, std::unique_ptr<BatchEnv> env, std::sh
   m.T = config.rollout_steps;
   torch::set_num_threads(config.torch_threads);
   torch::manual_seed(config.seed);
-  m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std);
+  std::optional<GridShape> grid;
+  if (config.encoder == "conv") grid = sensor_grid(m.env->observation_layout_json());
+  m.agent = Agent(m.d, Impl::A, config.hidden, config.activation, config.init_log_std, grid);
   m.optimizer = std::make_unique<torch::optim::Adam>(
       m.agent->parameters(), torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
   m.norm = RunningNorm(m.d);
@@ -602,6 +604,8 @@ void Trainer::act_mean(const float* obs, int n, float* actions) const {
 
 onnx_policy::PolicyWeights Trainer::policy_weights() const {
   const Impl& m = *impl_;
+  if (m.cfg.encoder != "mlp")
+    throw std::runtime_error("encoder " + m.cfg.encoder + ": its policy has no ONNX export (only encoder mlp)");
   onnx_policy::PolicyWeights w;
   w.obs_mean.assign(m.norm.mean.begin(), m.norm.mean.end());
   w.obs_std = m.norm.stddev();
@@ -719,9 +723,9 @@ void Trainer::load_checkpoint(const std::string& path) {
 void Trainer::init_from(const std::string& path) {
   Impl& m = *impl_;
   const PpoConfig saved = checkpoint_config(path);
-  if (saved.hidden != m.cfg.hidden || saved.activation != m.cfg.activation)
+  if (saved.hidden != m.cfg.hidden || saved.activation != m.cfg.activation || saved.encoder != m.cfg.encoder)
     throw std::runtime_error("--init " + path + ": its network (hidden " + std::to_string(saved.hidden) + ", " +
-                             saved.activation + ") differs from this config's");
+                             saved.activation + ", encoder " + saved.encoder + ") differs from this config's");
   try {
     torch::serialize::InputArchive archive, model;
     archive.load_from(path);

@@ -35,7 +35,7 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   const std::pair<const char*, const char*> bad[] = {
       {"teacher=oracle", "teacher must be"},       {"bc_coef=-1", "bc_coef"},
       {"teacher_momentum=2", "teacher_momentum"},  {"bc_steps=-1", "bc_steps"},
-      {"teacher_labels=0", "teacher_labels"}};
+      {"teacher_labels=0", "teacher_labels"},      {"encoder=cnn", "encoder must be \"mlp\" or \"conv\""}};
   for (const auto& b : bad) {
     PpoConfig fresh;
     CHECK_THROWS_WITH(apply_override(fresh, b.first), Catch::Contains(b.second));
@@ -45,6 +45,10 @@ TEST_CASE("bad config input is refused with a message", "[ppo][config]") {
   apply_override(t, "bc_steps=500000");
   CHECK(config_from_json(to_json(t)).teacher == "planner");
   CHECK(config_from_json(to_json(t)).bc_steps == 500000);
+  PpoConfig conv;
+  apply_override(conv, "encoder=conv");
+  CHECK(config_from_json(to_json(conv)).encoder == "conv");
+  CHECK(PpoConfig{}.encoder == "mlp");
 }
 
 TEST_CASE("configs/plane.json is the built-in default", "[ppo][config]") {
