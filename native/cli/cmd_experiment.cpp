@@ -213,6 +213,9 @@ void run_ablation(Options o, cli::RankJob& job) {
   else base.rollout_steps = 64;  // longer than the plane default: episodes at level 10 take ~30 steps
   // The paper's ablation is about PPO's hit reward and curriculum: the teacher is off unless asked for.
   if (!o.with_teacher) base.teacher.clear();
+  // Each run is exported and evaluated as ONNX: refuse a network with no export before training it.
+  if (base.encoder != "mlp")
+    throw std::invalid_argument("experiment: encoder " + base.encoder + " has no ONNX export (use encoder mlp)");
   const auto t0 = Clock::now();
   const Database db = cli::rank_database(job, o.db, o.cache);
   const SearchIndex index(db);

@@ -1,5 +1,6 @@
 // `mmrl train`: PPO on a task, with logs, checkpoints (--resume continues exactly), and at the
-// end the exported policy.onnx evaluated on the fixed episodes through the ONNX evaluator.
+// end the exported policy.onnx evaluated on the fixed episodes through the ONNX evaluator (a network
+// with no export yet, encoder "conv", is evaluated through the trainer instead).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
