@@ -1,7 +1,8 @@
-// `mmrl eval`: fixed evaluation episodes for an ONNX policy (run by the native ONNX evaluator)
-// or the spring baseline; prints success ratio, time to target (mean, std, median), return.
+// `mmrl eval`: fixed evaluation episodes for an ONNX policy (run by the native ONNX evaluator), a
+// run's checkpoint (the trainer's network: for one with no ONNX export), the spring baseline or the planner; prints success ratio, time to target (mean, std, median), return.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -20,6 +21,8 @@
 #include "native/tasks/run_database.h"
 #include "native/tasks/task_env.h"
 #include "native/eval/quality_eval.h"
+#include "native/ppo/run_info.h"
+#include "native/ppo/trainer.h"
 #include "native/eval/full_pose_env.h"
 #include "shared/env/click_target.h"
 #include "shared/env/curriculum.h"
@@ -30,9 +33,10 @@
 namespace {
 
 using namespace mmrl;
+namespace fs = std::filesystem;
 
 struct EvalArgs {
-  std::string policy, controller, env, db, cache = "runs/.cache", json;
+  std::string policy, checkpoint, controller, env, db, cache = "runs/.cache", json;
   int episodes = 100;
   float action_noise = 0.0f;
   int proposals = 0;  // > 0: search among that many proposals (ProposalSearchConfig)
@@ -45,13 +49,20 @@ struct EvalArgs {
 };
 
 void run_eval(const EvalArgs& a) {
-  if (a.policy.empty() == a.controller.empty()) throw std::runtime_error("eval: give exactly one of --policy or --controller");
+  if (a.policy.empty() + a.checkpoint.empty() + a.controller.empty() != 2)
+    throw std::runtime_error("eval: give exactly one of --policy, --checkpoint or --controller");
   if (!a.json.empty()) io::check_writable(a.json);  // before the evaluation, not after it
   std::unique_ptr<onnx_policy::OnnxPolicy> policy;
   std::string env = a.env;
+  ppo::PpoConfig trained;
   if (!a.policy.empty()) {
     policy = std::make_unique<onnx_policy::OnnxPolicy>(onnx_policy::OnnxPolicy::load(a.policy));
     if (env.empty()) env = policy->metadata().env;
+  } else if (!a.checkpoint.empty()) {
+    trained = ppo::Trainer::checkpoint_config(a.checkpoint);
+    if (!env.empty() && env != trained.env)
+      throw std::runtime_error("eval: " + a.checkpoint + " was trained on " + trained.env + ", not " + env);
+    env = trained.env;
   } else if (a.controller != "baseline" && a.controller != "planner") {
     throw std::runtime_error("eval: unknown controller '" + a.controller + "' (known: baseline, planner)");
   }
@@ -61,10 +72,20 @@ void run_eval(const EvalArgs& a) {
   // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
   auto batch = tasks::make_task_batch(env, db, index, a.episodes, {true, false});
   batch->set_level(kCurriculumMaxLevel);
-  const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, policy != nullptr), a.click);
+  const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, a.controller.empty()), a.click);
   eval::Controller controller;
   std::string label;
-  if (policy) {
+  std::unique_ptr<ppo::Trainer> trainer;  // --checkpoint: the trainer's own network plays
+  if (!a.checkpoint.empty()) {
+    const fs::path run_json = fs::path(a.checkpoint).parent_path() / "run.json";
+    if (fs::exists(run_json) && ppo::read_run_info(run_json.parent_path().string()).database_id != db.id)
+      throw std::runtime_error("eval: " + a.checkpoint + " was trained on another database");
+    trainer = std::make_unique<ppo::Trainer>(trained, tasks::make_task_batch(env, db, index, trained.num_envs));
+    trainer->load_checkpoint(a.checkpoint);
+    controller = [t = trainer.get()](tasks::BatchEnv&, const float* obs, int n, float* act) { t->act_mean(obs, n, act); };
+    label = a.checkpoint;
+    if (env == "plane") controller = eval::with_goal_presentation(std::move(controller), click.present_distance);
+  } else if (policy) {
     policy->check_compatible(env, batch->observation_layout_json(), db.id);
     controller = eval::onnx_controller(*policy);
     label = a.policy;
@@ -104,7 +125,7 @@ void run_eval(const EvalArgs& a) {
     const eval::QualityEvalResult q =
         eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
     const MotionQuality data = captured_quality(db).report();
-    const std::string who = policy ? "policy" : a.controller;
+    const std::string who = a.controller.empty() ? "policy" : a.controller;
     std::printf("%s", format_quality_table({{who, &q.motion, &q.arrival},
                                             {"foot-locked", &q.shown, nullptr},
                                             {"data as captured", &data, nullptr}})
@@ -121,8 +142,12 @@ void run_eval(const EvalArgs& a) {
 
 mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
-  CLI::App* cmd = app.add_subcommand("eval", "Evaluate an ONNX policy or the baseline on fixed episodes");
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate an ONNX policy, a run's checkpoint or a built-in controller on fixed episodes");
   cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
+  cmd->add_option("--checkpoint", a->checkpoint,
+                  "instead of an ONNX file: a run's checkpoint.pt, played by the trainer's network (for networks with no "
+                  "ONNX export, e.g. encoder conv)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--controller", a->controller, "built-in controller: baseline, or planner (obstacles; looks ahead in a copy of the env)");
   cmd->add_option("--planner-horizon", a->planner.horizon, "planner: steps simulated per candidate")
       ->capture_default_str()->check(mmrl::cli::in_range<int>(1, 1000))->group("Experiment tools");
