@@ -14,7 +14,7 @@ target_include_directories(mmrl_fuzz_onnx PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mmrl_fuzz_onnx PUBLIC mmrl_core onnx onnx_proto)
 add_library(mmrl_fuzz_config STATIC ${PROJECT_SOURCE_DIR}/native/ppo/ppo_config.cpp)
 target_include_directories(mmrl_fuzz_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mmrl_fuzz_config PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(mmrl_fuzz_config PUBLIC mmrl_core nlohmann_json::nlohmann_json)  # the scene keys are checked by the core
 
 function(mmrl_fuzzer name)
   add_executable(${name} ${name}.cpp)
