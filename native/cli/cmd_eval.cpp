@@ -25,7 +25,6 @@
 #include "native/ppo/trainer.h"
 #include "native/eval/full_pose_env.h"
 #include "shared/env/click_target.h"
-#include "shared/env/curriculum.h"
 #include "shared/env/obstacle_env.h"
 #include "shared/io/atomic_file.h"
 #include "shared/quality/captured_reference.h"
@@ -91,12 +90,10 @@ void run_eval(const EvalArgs& a) {
   if (env.empty()) env = a.controller == "planner" ? "obstacles" : "plane";
   const Database db = tasks::run_database(a.db, a.cache);
   const SearchIndex index(db);
-  // obstacles: no curriculum, at the hardest level, as the trainer's final evaluation (no-op for plane)
+  // obstacles: at the hardest level, as the trainer's final evaluation
   tasks::TaskOptions options;
-  options.curriculum = false;
   options.field = a.scene;
-  auto batch = tasks::make_task_batch(env, db, index, a.episodes, options);
-  batch->set_level(kCurriculumMaxLevel);
+  auto batch = tasks::make_eval_batch(env, db, index, a.episodes, options);
   const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, a.controller.empty()), a.click);
   eval::Controller controller;
   std::string label;

@@ -27,7 +27,6 @@
 #include "native/ppo/run_log.h"
 #include "native/tasks/task_env.h"
 #include "native/ppo/trainer.h"
-#include "shared/env/curriculum.h"
 #include "shared/io/atomic_file.h"
 
 namespace {
@@ -60,10 +59,7 @@ struct SeedRun {
 // In the scene of `c` (its obstacle keys), with c's hit reward, at level 10.
 eval::EvalResult evaluate_at_level10(const Database& db, const SearchIndex& index, const Options& o,
                                     const ppo::PpoConfig& c, const eval::Controller& controller) {
-  tasks::TaskOptions options = ppo::task_options(c);
-  options.curriculum = false;
-  auto batch = tasks::make_task_batch("obstacles", db, index, o.eval_episodes, options);
-  batch->set_level(kCurriculumMaxLevel);
+  auto batch = tasks::make_eval_batch("obstacles", db, index, o.eval_episodes, ppo::task_options(c));
   return eval::evaluate(*batch, controller, c.eval_seed, batch->step_seconds());
 }
 

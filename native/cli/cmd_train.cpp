@@ -120,10 +120,7 @@ void run_train(const TrainArgs& a, cli::RankJob& job) {
   trainer.save_checkpoint(checkpoint);
   progress.finish(last);
 
-  tasks::TaskOptions eval_options = ppo::task_options(c);
-  eval_options.curriculum = false;
-  auto eval_env = tasks::make_task_batch(c.env, db, index, c.eval_episodes, eval_options);
-  eval_env->set_level(10);  // obstacles: evaluated at the hardest curriculum level (no-op for plane)
+  auto eval_env = tasks::make_eval_batch(c.env, db, index, c.eval_episodes, ppo::task_options(c));
   if (c.encoder != "mlp") {
     // An experiment's network with no ONNX export yet: the same fixed episodes, played by the
     // trainer's own deterministic mean (libtorch instead of the ONNX evaluator).

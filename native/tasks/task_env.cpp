@@ -124,4 +124,12 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);
 }
 
+std::unique_ptr<BatchEnv> make_eval_batch(const std::string& env_name, const Database& db, const SearchIndex& index,
+                                          int n, TaskOptions options) {
+  options.curriculum = false;
+  auto batch = make_task_batch(env_name, db, index, n, options);
+  batch->set_level(kCurriculumMaxLevel);  // no-op for plane
+  return batch;
+}
+
 }  // namespace mmrl::tasks

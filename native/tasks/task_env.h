@@ -26,5 +26,8 @@ struct TaskOptions {
 };
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options);
+// The batch of fixed evaluation episodes: options' reward and scene, no curriculum, at the hardest level.
+std::unique_ptr<BatchEnv> make_eval_batch(const std::string& env_name, const Database& db, const SearchIndex& index,
+                                          int n, TaskOptions options);
 
 }  // namespace mmrl::tasks
