@@ -1,5 +1,5 @@
 // `mmrl eval`: fixed evaluation episodes for an ONNX policy (run by the native ONNX evaluator), a
-// run's checkpoint (the trainer's network: for one with no ONNX export), the spring baseline or the planner; prints success ratio, time to target (mean, std, median), return.
+// run's checkpoint (the trainer's own network), the spring baseline or the planner; prints success ratio, time to target (mean, std, median), return.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -49,6 +49,16 @@ struct EvalArgs {
   ObstacleFieldConfig scene;    // obstacles: the discs (a policy plays in the scene it was trained in)
 };
 
+// Said on stdout when a policy plays in another scene than it trained in.
+void print_scene_notice(const char* what, const ObstacleFieldConfig& trained, const ObstacleFieldConfig& played) {
+  if (trained.count == played.count && trained.arena == played.arena && trained.max_speed == played.max_speed) return;
+  std::printf("%s trained with %d discs in a %.1f m arena, played with %d in %.1f m", what, trained.count, trained.arena,
+              played.count, played.arena);
+  if (trained.max_speed != played.max_speed)
+    std::printf(" (discs up to %.2f m/s, trained up to %.2f)", played.max_speed, trained.max_speed);
+  std::printf("\n");
+}
+
 // The observation layout the policy must have. Its scene parameters (disc count, arena) name the scene it was
 // trained in; they do not change what it observes, so an obstacle policy may be played in another scene (said
 // on stdout): the comparison then takes them from the policy, everything else from the env.
@@ -64,8 +74,7 @@ std::string layout_to_check(const onnx_policy::OnnxPolicy& policy, const std::st
   if (p.contains("obstacle_count") && p["obstacle_count"].is_number()) c.field.count = p["obstacle_count"].get<int>();
   if (p.contains("arena") && p["arena"].is_number()) c.field.arena = p["arena"].get<float>();
   if (c.field.count == scene.count && c.field.arena == scene.arena) return env_layout;
-  std::printf("policy trained with %d discs in a %.1f m arena, played with %d in %.1f m\n", c.field.count,
-              c.field.arena, scene.count, scene.arena);
+  print_scene_notice("policy", c.field, scene);
   return obstacle_observation_layout(c).to_json();
 }
 
@@ -104,6 +113,7 @@ void run_eval(const EvalArgs& a) {
       throw std::runtime_error("eval: " + a.checkpoint + " was trained on another database");
     trainer = std::make_unique<ppo::Trainer>(trained, tasks::make_task_batch(env, db, index, trained.num_envs, ppo::task_options(trained)));
     trainer->load_checkpoint(a.checkpoint);
+    if (env == "obstacles") print_scene_notice("checkpoint", ppo::task_options(trained).field, options.field);
     controller = [t = trainer.get()](tasks::BatchEnv&, const float* obs, int n, float* act) { t->act_mean(obs, n, act); };
     label = a.checkpoint;
     if (env == "plane") controller = eval::with_goal_presentation(std::move(controller), click.present_distance);
@@ -175,8 +185,7 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate an ONNX policy, a run's checkpoint or a built-in controller on fixed episodes");
   cmd->add_option("--policy", a->policy, "ONNX policy file")->check(CLI::ExistingFile);
   cmd->add_option("--checkpoint", a->checkpoint,
-                  "instead of an ONNX file: a run's checkpoint.pt, played by the trainer's network (for networks with no "
-                  "ONNX export, e.g. encoder conv)")
+                  "instead of an ONNX file: a run's checkpoint.pt, played by the trainer's network (libtorch)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--controller", a->controller, "built-in controller: baseline, or planner (obstacles; looks ahead in a copy of the env)");
   cmd->add_option("--planner-horizon", a->planner.horizon, "planner: steps simulated per candidate")

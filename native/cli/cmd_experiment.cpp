@@ -213,9 +213,6 @@ void run_ablation(Options o, cli::RankJob& job) {
   for (const std::string& s : o.sets) ppo::apply_override(base, s);
   // The paper's ablation is about PPO's hit reward and curriculum: the teacher is off unless asked for.
   if (!o.with_teacher) base.teacher.clear();
-  // Each run is exported and evaluated as ONNX: refuse a network with no export before training it.
-  if (base.encoder != "mlp")
-    throw std::invalid_argument("experiment: encoder " + base.encoder + " has no ONNX export (use encoder mlp)");
   const auto t0 = Clock::now();
   const Database db = cli::rank_database(job, o.db, o.cache);
   const SearchIndex index(db);

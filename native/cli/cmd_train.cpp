@@ -1,6 +1,5 @@
 // `mmrl train`: PPO on a task, with logs, checkpoints (--resume continues exactly), and at the
-// end the exported policy.onnx evaluated on the fixed episodes through the ONNX evaluator (a network
-// with no export yet, encoder "conv", is evaluated through the trainer instead).
+// end the exported policy.onnx evaluated on the fixed episodes through the ONNX evaluator.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -121,18 +120,6 @@ void run_train(const TrainArgs& a, cli::RankJob& job) {
   progress.finish(last);
 
   auto eval_env = tasks::make_eval_batch(c.env, db, index, c.eval_episodes, ppo::task_options(c));
-  if (c.encoder != "mlp") {
-    // An experiment's network with no ONNX export yet: the same fixed episodes, played by the
-    // trainer's own deterministic mean (libtorch instead of the ONNX evaluator).
-    const eval::EvalResult r = eval::evaluate(
-        *eval_env, [&](tasks::BatchEnv&, const float* obs, int n, float* a) { trainer.act_mean(obs, n, a); },
-        c.eval_seed, eval_env->step_seconds());
-    std::printf("encoder %s: no policy.onnx (no export for it); evaluated the checkpoint (%lld steps, %.1f s training)\n",
-                c.encoder.c_str(), static_cast<long long>(trainer.global_step()), trainer.wall_seconds());
-    std::printf("%s", eval::format_eval("checkpoint.pt", r).c_str());
-    io::write_file_atomic(a.out + "/eval.json", eval::eval_json("checkpoint.pt", r) + "\n");
-    return;
-  }
   onnx_policy::PolicyWeights w = trainer.policy_weights();
   w.meta.database_id = db.id;
   w.meta.command_line = info.command_line;

@@ -24,6 +24,14 @@ void add_initializer(::onnx::GraphProto& g, const std::string& name, std::vector
   t->set_raw_data(std::string(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(float)));
 }
 
+void add_int_initializer(::onnx::GraphProto& g, const std::string& name, const std::vector<int64_t>& data) {
+  ::onnx::TensorProto* t = g.add_initializer();
+  t->set_name(name);
+  t->set_data_type(::onnx::TensorProto::INT64);
+  t->add_dims(static_cast<int64_t>(data.size()));
+  for (int64_t v : data) t->add_int64_data(v);
+}
+
 void add_value_info(::onnx::ValueInfoProto* v, const std::string& name, int size) {
   v->set_name(name);
   auto* tensor = v->mutable_type()->mutable_tensor_type();
@@ -41,6 +49,42 @@ void add_value_info(::onnx::ValueInfoProto* v, const std::string& name, int size
   for (const auto& in : inputs) n->add_input(in);
   n->add_output(output);
   return n;
+}
+
+void add_ints_attribute(::onnx::NodeProto* n, const std::string& name, const std::vector<int64_t>& values) {
+  auto* a = n->add_attribute();
+  a->set_name(name);
+  a->set_type(::onnx::AttributeProto::INTS);
+  for (int64_t v : values) a->add_ints(v);
+}
+
+void add_int_attribute(::onnx::NodeProto* n, const std::string& name, int64_t value) {
+  auto* a = n->add_attribute();
+  a->set_name(name);
+  a->set_type(::onnx::AttributeProto::INT);
+  a->set_i(value);
+}
+
+// Columns [begin, end) of a [N, k] tensor.
+void add_column_slice(::onnx::GraphProto& g, const std::string& input, int begin, int end, const std::string& y) {
+  add_int_initializer(g, y + ".starts", {begin});
+  add_int_initializer(g, y + ".ends", {end});
+  add_int_initializer(g, y + ".axes", {1});
+  add_node(g, "Slice", {input, y + ".starts", y + ".ends", y + ".axes"}, y);
+}
+
+void check_grid(const GridReading& grid, int obs_size) {
+  if (grid.convs.empty()) return;
+  if (grid.planes <= 0 || grid.cells <= 0 || grid.begin < 0 || grid.begin + grid.size() > obs_size)
+    throw std::invalid_argument("export: the sensor grid does not fit the observation");
+  int channels = grid.planes, side = grid.cells;
+  for (const ConvLayer& c : grid.convs) {
+    side -= c.kernel - 1;
+    if (c.in != channels || c.kernel < 1 || side < 1 || c.out < 1 ||
+        c.weight.size() != static_cast<size_t>(c.out) * c.in * c.kernel * c.kernel || c.bias.size() != static_cast<size_t>(c.out))
+      throw std::invalid_argument("export: convolution shapes do not chain");
+    channels = c.out;
+  }
 }
 
 void add_meta(::onnx::ModelProto& m, const std::string& key, const std::string& value) {
@@ -62,7 +106,8 @@ void build_model(const PolicyWeights& w, ::onnx::ModelProto& model) {
   if (d <= 0 || w.obs_std.size() != w.obs_mean.size()) throw std::invalid_argument("export: bad observation normalization");
   if (w.layers.empty()) throw std::invalid_argument("export: policy has no layers");
   if (w.activation != "tanh" && w.activation != "relu") throw std::invalid_argument("export: unknown activation " + w.activation);
-  int in = d;
+  check_grid(w.grid, d);
+  int in = w.grid.dense_input_size(d);
   for (const DenseLayer& l : w.layers) {
     if (l.in != in || l.weight.size() != static_cast<size_t>(l.in) * l.out || l.bias.size() != static_cast<size_t>(l.out))
       throw std::invalid_argument("export: layer shapes do not chain");
@@ -96,6 +141,40 @@ void build_model(const PolicyWeights& w, ::onnx::ModelProto& model) {
     x = "obs_normalized";
   }
   const std::string act = w.activation == "tanh" ? "Tanh" : "Relu";
+  if (!w.grid.convs.empty()) {
+    // As ppo::GridEncoder: the sensor's values as an image, convolved, flattened, then concatenated
+    // with the observation's other values.
+    const GridReading& grid = w.grid;
+    const int end = grid.begin + grid.size();
+    add_column_slice(g, x, grid.begin, end, "grid.values");
+    add_int_initializer(g, "grid.image_shape", {-1, grid.planes, grid.cells, grid.cells});
+    add_node(g, "Reshape", {"grid.values", "grid.image_shape"}, "grid.image");
+    std::string image = "grid.image";
+    for (size_t i = 0; i < grid.convs.size(); ++i) {
+      const ConvLayer& c = grid.convs[i];
+      const std::string p = "conv" + std::to_string(i);
+      add_initializer(g, p + ".weight", {c.out, c.in, c.kernel, c.kernel}, c.weight);
+      add_initializer(g, p + ".bias", {c.out}, c.bias);
+      auto* conv = add_node(g, "Conv", {image, p + ".weight", p + ".bias"}, p + ".conv");
+      add_ints_attribute(conv, "kernel_shape", {c.kernel, c.kernel});
+      add_node(g, act, {p + ".conv"}, p + ".act");
+      image = p + ".act";
+    }
+    auto* flatten = add_node(g, "Flatten", {image}, "grid.features");
+    add_int_attribute(flatten, "axis", 1);
+    std::vector<std::string> parts = {"grid.features"};
+    if (grid.begin > 0) {
+      add_column_slice(g, x, 0, grid.begin, "obs.before_grid");
+      parts.push_back("obs.before_grid");
+    }
+    if (end < d) {
+      add_column_slice(g, x, end, d, "obs.after_grid");
+      parts.push_back("obs.after_grid");
+    }
+    auto* concat = add_node(g, "Concat", parts, "dense.input");
+    add_int_attribute(concat, "axis", 1);
+    x = "dense.input";
+  }
   auto dense = [&](const DenseLayer& l, const std::string& p, const std::string& input, const std::string& y) {
     add_initializer(g, p + ".weight", {l.out, l.in}, l.weight);
     add_initializer(g, p + ".bias", {l.out}, l.bias);

@@ -1,6 +1,8 @@
 #pragma once
 // PolicyWeights -> ONNX (opset 13, IR 8): one graph from the raw observation "obs" [N, obs_size]
 // to the action mean "action" [N, 12]: Sub(mean) -> Div(std) -> Clip -> Gemm -> act -> Gemm -> act -> Gemm.
+// With a grid reading (PolicyWeights::grid) the normalized observation goes first through
+// Slice -> Reshape -> (Conv -> act) x k -> Flatten, concatenated with its other columns.
 // metadata_props (all strings): observation_layout, action_layout (JSON), env, database_id
 // (16 hex digits), training_steps, seed, command_line, activation, producer, and weights_checksum
 // (weights_checksum.h), stamped on the serialized file.

@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Dense>
 #include <onnx/checker.h>
 #include <onnx/onnx_pb.h>
 
@@ -18,20 +17,22 @@ namespace mmrl::onnx_policy {
 namespace {
 
 using Tensor = OnnxPolicy::Tensor;
-using Mat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using MapC = Eigen::Map<const Mat>;
+
+std::vector<int64_t> initializer_dims(const ::onnx::TensorProto& t, const std::string& what) {
+  if (t.dims_size() > 4) throw std::runtime_error(what + ": initializer '" + t.name() + "' has more than 4 dimensions");
+  std::vector<int64_t> dims;
+  for (int64_t d : t.dims()) {
+    if (d < 0 || d > (1 << 24)) throw std::runtime_error(what + ": initializer '" + t.name() + "' has a dimension of " + std::to_string(d));
+    dims.push_back(d);
+  }
+  if (Tensor::count(dims) > (1 << 24)) throw std::runtime_error(what + ": initializer '" + t.name() + "' is too large");
+  return dims;
+}
 
 Tensor read_initializer(const ::onnx::TensorProto& t, const std::string& what) {
-  if (t.data_type() != ::onnx::TensorProto::FLOAT)
-    throw std::runtime_error(what + ": initializer '" + t.name() + "' is not float");
-  for (int64_t d : t.dims())
-    if (d < 0 || d > (1 << 24)) throw std::runtime_error(what + ": initializer '" + t.name() + "' has a dimension of " + std::to_string(d));
   Tensor out;
-  if (t.dims_size() == 1) out.rows = 1, out.cols = static_cast<int>(t.dims(0));
-  else if (t.dims_size() == 2) out.rows = static_cast<int>(t.dims(0)), out.cols = static_cast<int>(t.dims(1));
-  else if (t.dims_size() == 0) out.rows = 1, out.cols = 1;
-  else throw std::runtime_error(what + ": initializer '" + t.name() + "' has more than 2 dimensions");
-  const size_t count = static_cast<size_t>(out.rows) * out.cols;
+  out.dims = initializer_dims(t, what);
+  const size_t count = static_cast<size_t>(Tensor::count(out.dims));
   if (t.has_raw_data()) {
     if (t.raw_data().size() != count * sizeof(float))
       throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong byte size");
@@ -47,6 +48,38 @@ Tensor read_initializer(const ::onnx::TensorProto& t, const std::string& what) {
   return out;
 }
 
+std::vector<int64_t> read_int_initializer(const ::onnx::TensorProto& t, const std::string& what) {
+  const std::vector<int64_t> dims = initializer_dims(t, what);
+  if (dims.size() > 1) throw std::runtime_error(what + ": int64 initializer '" + t.name() + "' is not 1-D");
+  const size_t count = static_cast<size_t>(Tensor::count(dims));
+  std::vector<int64_t> out;
+  if (t.has_raw_data()) {
+    if (t.raw_data().size() != count * sizeof(int64_t))
+      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong byte size");
+    out.resize(count);
+    std::memcpy(out.data(), t.raw_data().data(), count * sizeof(int64_t));
+  } else {
+    if (static_cast<size_t>(t.int64_data_size()) != count)
+      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong element count");
+    out.assign(t.int64_data().begin(), t.int64_data().end());
+  }
+  return out;
+}
+
+// A Conv attribute the evaluator's conv2d does not do (padding, strides, dilations, groups) is refused.
+void check_conv_attribute(const ::onnx::AttributeProto& a, const std::string& what) {
+  auto all = [&](int64_t v) {
+    for (int64_t x : a.ints())
+      if (x != v) return false;
+    return true;
+  };
+  const std::string& n = a.name();
+  const bool ok = n == "kernel_shape" || (n == "strides" && all(1)) || (n == "dilations" && all(1)) ||
+                  (n == "pads" && all(0)) || (n == "group" && a.i() == 1) ||
+                  (n == "auto_pad" && (a.s() == "NOTSET" || a.s() == "VALID"));
+  if (!ok) throw std::runtime_error(what + ": Conv attribute '" + n + "' other than stride 1, no padding, one group is unsupported");
+}
+
 int fixed_feature_dim(const ::onnx::ValueInfoProto& v, const std::string& what) {
   const auto& type = v.type();
   if (!type.has_tensor_type() || type.tensor_type().elem_type() != ::onnx::TensorProto::FLOAT)
@@ -57,42 +90,6 @@ int fixed_feature_dim(const ::onnx::ValueInfoProto& v, const std::string& what) 
   const int64_t k = shape.dim(1).dim_value();
   if (k < 1 || k > 65536) throw std::runtime_error(what + ": '" + v.name() + "' has " + std::to_string(k) + " features (1..65536)");
   return static_cast<int>(k);
-}
-
-// Elementwise op with row / scalar broadcasting of b onto a (or a onto b).
-template <class F>
-Tensor binary(const Tensor& a, const Tensor& b, F f, const std::string& op) {
-  auto broadcast_ok = [](const Tensor& big, const Tensor& small) {
-    return (small.rows == big.rows || small.rows == 1) && (small.cols == big.cols || small.cols == 1);
-  };
-  const bool a_big = a.rows * a.cols >= b.rows * b.cols;
-  const Tensor& big = a_big ? a : b;
-  const Tensor& small = a_big ? b : a;
-  if (!broadcast_ok(big, small))
-    throw std::runtime_error(op + ": shapes [" + std::to_string(a.rows) + "," + std::to_string(a.cols) + "] and [" +
-                             std::to_string(b.rows) + "," + std::to_string(b.cols) + "] do not broadcast");
-  Tensor out{big.rows, big.cols, std::vector<float>(big.data.size())};
-  for (int r = 0; r < big.rows; ++r)
-    for (int c = 0; c < big.cols; ++c) {
-      const float x = big.data[static_cast<size_t>(r) * big.cols + c];
-      const float y = small.data[static_cast<size_t>(small.rows == 1 ? 0 : r) * small.cols + (small.cols == 1 ? 0 : c)];
-      out.data[static_cast<size_t>(r) * big.cols + c] = a_big ? f(x, y) : f(y, x);
-    }
-  return out;
-}
-
-Tensor matmul(const Tensor& a, bool ta, const Tensor& b, bool tb, const std::string& op) {
-  const MapC A(a.data.data(), a.rows, a.cols), B(b.data.data(), b.rows, b.cols);
-  const int k_a = ta ? a.rows : a.cols, k_b = tb ? b.cols : b.rows;
-  if (k_a != k_b) throw std::runtime_error(op + ": inner dimensions differ (" + std::to_string(k_a) + " vs " + std::to_string(k_b) + ")");
-  Mat y;
-  if (ta && tb) y = A.transpose() * B.transpose();
-  else if (ta) y = A.transpose() * B;
-  else if (tb) y = A * B.transpose();
-  else y = A * B;
-  Tensor out{static_cast<int>(y.rows()), static_cast<int>(y.cols()), {}};
-  out.data.assign(y.data(), y.data() + y.size());
-  return out;
 }
 
 const std::string& prop(const std::map<std::string, std::string>& props, const std::string& key, const std::string& what) {
@@ -125,11 +122,17 @@ OnnxPolicy OnnxPolicy::from_bytes(const std::string& bytes, const std::string& w
   OnnxPolicy p;
   p.what_ = what;
   const auto& g = model.graph();
-  for (const auto& init : g.initializer())
-    p.initializers_[init.name()] = std::make_shared<const Tensor>(read_initializer(init, what));
+  for (const auto& init : g.initializer()) {
+    if (init.data_type() == ::onnx::TensorProto::INT64)
+      p.int_initializers_[init.name()] = read_int_initializer(init, what);
+    else if (init.data_type() == ::onnx::TensorProto::FLOAT)
+      p.initializers_[init.name()] = std::make_shared<const Tensor>(read_initializer(init, what));
+    else
+      throw std::runtime_error(what + ": initializer '" + init.name() + "' is neither float nor int64");
+  }
   std::vector<const ::onnx::ValueInfoProto*> inputs;
   for (const auto& v : g.input())
-    if (!p.initializers_.count(v.name())) inputs.push_back(&v);  // older exporters list initializers as inputs
+    if (!p.initializers_.count(v.name()) && !p.int_initializers_.count(v.name())) inputs.push_back(&v);  // older exporters list initializers as inputs
   if (inputs.size() != 1 || g.output_size() != 1)
     throw std::runtime_error(what + ": expected one input (obs) and one output (action)");
   p.input_ = inputs[0]->name();
@@ -141,7 +144,8 @@ OnnxPolicy OnnxPolicy::from_bytes(const std::string& bytes, const std::string& w
     Node node;
     node.op = n.op_type();
     if (!n.domain().empty()) throw std::runtime_error(what + ": op domain '" + n.domain() + "' unsupported");
-    static const char* kOps[] = {"Gemm", "MatMul", "Add", "Sub", "Mul", "Div", "Tanh", "Relu", "Clip"};
+    static const char* kOps[] = {"Gemm", "MatMul", "Add", "Sub", "Mul", "Div", "Tanh", "Relu", "Clip",
+                                 "Slice", "Reshape", "Flatten", "Concat", "Conv"};
     bool known = false;
     for (const char* k : kOps) known = known || node.op == k;
     if (!known) throw std::runtime_error(what + ": unsupported op '" + node.op + "'");
@@ -152,13 +156,25 @@ OnnxPolicy OnnxPolicy::from_bytes(const std::string& bytes, const std::string& w
       else if (a.name() == "beta") node.beta = a.f();
       else if (a.name() == "transA") node.trans_a = a.i() != 0;
       else if (a.name() == "transB") node.trans_b = a.i() != 0;
+      else if (a.name() == "axis" && (node.op == "Flatten" || node.op == "Concat")) node.axis = a.i(), node.has_axis = true;
+      else if (node.op == "Conv") check_conv_attribute(a, what);
       else throw std::runtime_error(what + ": " + node.op + " attribute '" + a.name() + "' unsupported");
     }
-    const bool ranged = node.op == "Gemm" || node.op == "Clip";  // optional trailing inputs
-    const size_t want = node.op == "Tanh" || node.op == "Relu" ? 1 : ranged ? 0 : 2;
-    if ((want && node.inputs.size() != want) || (node.op == "Gemm" && (node.inputs.size() < 2 || node.inputs.size() > 3)) ||
-        (node.op == "Clip" && (node.inputs.empty() || node.inputs.size() > 3)) || node.outputs.size() != 1)
-      throw std::runtime_error(what + ": " + node.op + " node has the wrong number of inputs/outputs");
+    // Inputs allowed per op: [fewest, most].
+    const std::string& op = node.op;
+    size_t lo = 2, hi = 2;
+    if (op == "Tanh" || op == "Relu" || op == "Flatten") lo = hi = 1;
+    else if (op == "Gemm" || op == "Conv") lo = 2, hi = 3;
+    else if (op == "Clip") lo = 1, hi = 3;
+    else if (op == "Slice") lo = 3, hi = 5;
+    else if (op == "Concat") lo = 1, hi = 64;
+    if (node.inputs.size() < lo || node.inputs.size() > hi || node.outputs.size() != 1)
+      throw std::runtime_error(what + ": " + op + " node has the wrong number of inputs/outputs");
+    if (op == "Concat" && !node.has_axis) throw std::runtime_error(what + ": Concat node has no axis");
+    // Shape arguments must be constants: the evaluator computes float tensors only.
+    for (size_t i = 1; (op == "Slice" || op == "Reshape") && i < node.inputs.size(); ++i)
+      if ((i <= 2 && node.inputs[i].empty()) || (!node.inputs[i].empty() && !p.int_initializers_.count(node.inputs[i])))
+        throw std::runtime_error(what + ": " + op + " input '" + node.inputs[i] + "' is not an int64 initializer");
     p.nodes_.push_back(std::move(node));
   }
 
@@ -188,7 +204,7 @@ OnnxPolicy OnnxPolicy::from_bytes(const std::string& bytes, const std::string& w
 void OnnxPolicy::run(const float* obs, int n, float* actions) const {
   std::map<std::string, std::shared_ptr<const Tensor>> values = initializers_;
   auto x = std::make_shared<Tensor>();
-  x->rows = n, x->cols = obs_size_;
+  x->dims = {n, obs_size_};
   x->data.assign(obs, obs + static_cast<size_t>(n) * obs_size_);
   values[input_] = x;
   auto get = [&](const std::string& name) -> const Tensor& {
@@ -196,34 +212,35 @@ void OnnxPolicy::run(const float* obs, int n, float* actions) const {
     if (it == values.end()) throw std::runtime_error(what_ + ": graph uses '" + name + "' before it is computed");
     return *it->second;
   };
+  auto ints = [&](const Node& node, size_t i) -> const std::vector<int64_t>* {
+    if (node.inputs.size() <= i || node.inputs[i].empty()) return nullptr;
+    return &int_initializers_.at(node.inputs[i]);  // the loader checked they are there
+  };
+  using ops::Binary;
   for (const Node& node : nodes_) {
     Tensor y;
     const std::string& op = node.op;
+    const std::string where = what_ + ": " + op + " '" + node.outputs[0] + "'";
     if (op == "Gemm") {
-      y = matmul(get(node.inputs[0]), node.trans_a, get(node.inputs[1]), node.trans_b, what_ + ": Gemm");
+      y = ops::matmul(get(node.inputs[0]), node.trans_a, get(node.inputs[1]), node.trans_b, where);
       if (node.alpha != 1.0f) for (float& v : y.data) v *= node.alpha;
       if (node.inputs.size() == 3 && !node.inputs[2].empty()) {
         Tensor c = get(node.inputs[2]);
         for (float& v : c.data) v *= node.beta;
-        y = binary(y, c, [](float a, float b) { return a + b; }, what_ + ": Gemm bias");
-        if (y.rows != n) throw std::runtime_error(what_ + ": Gemm bias changes the batch size");
+        y = ops::binary(y, c, Binary::Add, where + " bias");
+        if (y.rank() != 2 || y.dims[0] != n) throw std::runtime_error(where + ": the bias changes the batch size");
       }
     } else if (op == "MatMul") {
-      y = matmul(get(node.inputs[0]), false, get(node.inputs[1]), false, what_ + ": MatMul");
-    } else if (op == "Add") {
-      y = binary(get(node.inputs[0]), get(node.inputs[1]), [](float a, float b) { return a + b; }, what_ + ": Add");
-    } else if (op == "Sub") {
-      y = binary(get(node.inputs[0]), get(node.inputs[1]), [](float a, float b) { return a - b; }, what_ + ": Sub");
-    } else if (op == "Mul") {
-      y = binary(get(node.inputs[0]), get(node.inputs[1]), [](float a, float b) { return a * b; }, what_ + ": Mul");
-    } else if (op == "Div") {
-      y = binary(get(node.inputs[0]), get(node.inputs[1]), [](float a, float b) { return a / b; }, what_ + ": Div");
+      y = ops::matmul(get(node.inputs[0]), false, get(node.inputs[1]), false, where);
+    } else if (op == "Add" || op == "Sub" || op == "Mul" || op == "Div") {
+      const Binary b = op == "Add" ? Binary::Add : op == "Sub" ? Binary::Sub : op == "Mul" ? Binary::Mul : Binary::Div;
+      y = ops::binary(get(node.inputs[0]), get(node.inputs[1]), b, where);
     } else if (op == "Clip") {
       y = get(node.inputs[0]);
       auto bound = [&](size_t i, float fallback) {
         if (node.inputs.size() <= i || node.inputs[i].empty()) return fallback;
         const Tensor& b = get(node.inputs[i]);
-        if (b.data.size() != 1) throw std::runtime_error(what_ + ": Clip bounds must be scalars");
+        if (b.data.size() != 1) throw std::runtime_error(where + ": bounds must be scalars");
         return b.data[0];
       };
       const float lo = bound(1, -INFINITY), hi = bound(2, INFINITY);
@@ -231,16 +248,38 @@ void OnnxPolicy::run(const float* obs, int n, float* actions) const {
     } else if (op == "Tanh") {
       y = get(node.inputs[0]);
       for (float& v : y.data) v = std::tanh(v);
-    } else {  // Relu
+    } else if (op == "Relu") {
       y = get(node.inputs[0]);
       for (float& v : y.data) v = v > 0.0f ? v : 0.0f;
+    } else if (op == "Slice") {
+      const Tensor& data = get(node.inputs[0]);
+      const std::vector<int64_t>& starts = *ints(node, 1);
+      const std::vector<int64_t>* axes = ints(node, 3);
+      const std::vector<int64_t>* steps = ints(node, 4);
+      std::vector<int64_t> all_axes(starts.size());
+      for (size_t i = 0; i < all_axes.size(); ++i) all_axes[i] = static_cast<int64_t>(i);
+      if (steps)
+        for (int64_t s : *steps)
+          if (s != 1) throw std::runtime_error(where + ": steps other than 1 are unsupported");
+      y = ops::slice(data, starts, *ints(node, 2), axes ? *axes : all_axes, where);
+    } else if (op == "Reshape") {
+      y = ops::reshape(get(node.inputs[0]), *ints(node, 1), where);
+    } else if (op == "Flatten") {
+      y = ops::flatten(get(node.inputs[0]), node.axis, where);
+    } else if (op == "Concat") {
+      std::vector<const Tensor*> parts;
+      for (const std::string& in : node.inputs) parts.push_back(&get(in));
+      y = ops::concat(parts, node.axis, where);
+    } else {  // Conv
+      const bool has_bias = node.inputs.size() == 3 && !node.inputs[2].empty();
+      y = ops::conv2d(get(node.inputs[0]), get(node.inputs[1]), has_bias ? &get(node.inputs[2]) : nullptr, where);
     }
     values[node.outputs[0]] = std::make_shared<const Tensor>(std::move(y));
   }
   const Tensor& out = get(output_);
-  if (out.rows != n || out.cols != action_size_)
-    throw std::runtime_error(what_ + ": graph gives [" + std::to_string(out.rows) + "," + std::to_string(out.cols) +
-                             "], expected [N," + std::to_string(action_size_) + "]");
+  if (out.rank() != 2 || out.dims[0] != n || out.dims[1] != action_size_)
+    throw std::runtime_error(what_ + ": graph gives " + ops::shape_text(out.dims) + ", expected [N," +
+                             std::to_string(action_size_) + "]");
   std::copy(out.data.begin(), out.data.end(), actions);
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // Loads an exported policy with libonnx and runs its graph with Eigen (no libtorch), so the
-// native evaluation measures exactly the weights the page loads. Supported ops: Gemm, MatMul,
-// Add, Sub, Mul, Div, Tanh, Relu, Clip on 2-D float tensors with row broadcasting.
+// native evaluation measures exactly the weights the page loads. Supported ops (graph_ops.h): Gemm,
+// MatMul, Add, Sub, Mul, Div, Tanh, Relu, Clip on float tensors with broadcasting, and for a grid
+// reading Slice, Reshape, Flatten, Concat and Conv (stride 1, no padding, one group), their int64
+// inputs (starts, ends, axes, shape) given as initializers.
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "native/onnx/graph_ops.h"
 #include "native/onnx/policy_weights.h"
 
 namespace mmrl::onnx_policy {
@@ -29,12 +32,14 @@ class OnnxPolicy {
   void check_compatible(const std::string& env, const std::string& observation_layout_json,
                         uint64_t database_id) const;
 
-  struct Tensor { int rows = 0, cols = 0; std::vector<float> data; };  // row-major; 1-D = 1 x k
+  using Tensor = ops::Tensor;
   struct Node {
     std::string op;
     std::vector<std::string> inputs, outputs;
     float alpha = 1, beta = 1;
     bool trans_a = false, trans_b = false;
+    int64_t axis = 1;  // Flatten's default; Concat requires it
+    bool has_axis = false;
   };
 
  private:
@@ -43,6 +48,7 @@ class OnnxPolicy {
   int obs_size_ = 0, action_size_ = 0;
   std::vector<Node> nodes_;
   std::map<std::string, std::shared_ptr<const Tensor>> initializers_;
+  std::map<std::string, std::vector<int64_t>> int_initializers_;  // Slice / Reshape arguments
   PolicyMetadata meta_;
   std::map<std::string, std::string> props_;
 };

@@ -604,8 +604,6 @@ void Trainer::act_mean(const float* obs, int n, float* actions) const {
 
 onnx_policy::PolicyWeights Trainer::policy_weights() const {
   const Impl& m = *impl_;
-  if (m.cfg.encoder != "mlp")
-    throw std::runtime_error("encoder " + m.cfg.encoder + ": its policy has no ONNX export (only encoder mlp)");
   onnx_policy::PolicyWeights w;
   w.obs_mean.assign(m.norm.mean.begin(), m.norm.mean.end());
   w.obs_std = m.norm.stddev();
@@ -621,6 +619,22 @@ onnx_policy::PolicyWeights Trainer::policy_weights() const {
     dl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
     return dl;
   };
+  if (m.agent->actor_grid) {
+    const GridEncoderImpl& encoder = *m.agent->actor_grid;
+    w.grid.begin = encoder.grid.begin;
+    w.grid.planes = encoder.grid.planes;
+    w.grid.cells = encoder.grid.cells;
+    for (const torch::nn::Conv2d& conv : {encoder.conv1, encoder.conv2}) {
+      onnx_policy::ConvLayer cl;
+      const torch::Tensor weight = conv->weight.contiguous(), bias = conv->bias.contiguous();
+      cl.out = static_cast<int>(weight.size(0));
+      cl.in = static_cast<int>(weight.size(1));
+      cl.kernel = static_cast<int>(weight.size(2));
+      cl.weight.assign(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel());
+      cl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
+      w.grid.convs.push_back(std::move(cl));
+    }
+  }
   for (const torch::nn::Linear& layer : {m.agent->actor1, m.agent->actor2, m.agent->actor_out})
     w.layers.push_back(dense(layer));
   // Fold the action affine into the output layer: the exported graph outputs env actions.

@@ -116,6 +116,19 @@ TEST_CASE("an obstacle policy names the scene it trained in and plays in another
   CHECK(other.exit_code == 0);
   CHECK_THAT(other.output, Catch::Contains("policy trained with 30 discs in a 16.0 m arena, played with 100 in 16.0 m"));
   CHECK_THAT(other.output, Catch::Contains("success ratio"));
+  // The run's checkpoint says the same, from the run's own config (which also knows the discs' speed).
+  const std::string checkpoint = dir + "/checkpoint.pt";
+  const test::RunResult ckpt_own = test::run_cli({"eval", "--checkpoint", checkpoint, "--episodes", "4",
+                                                  "--obstacle-count", "30", "--db", small_db()});
+  INFO(ckpt_own.output);
+  CHECK(ckpt_own.exit_code == 0);
+  CHECK_THAT(ckpt_own.output, !Catch::Contains("trained with"));
+  const test::RunResult ckpt_other = test::run_cli({"eval", "--checkpoint", checkpoint, "--episodes", "4",
+                                                    "--obstacle-max-speed", "1.2", "--db", small_db()});
+  INFO(ckpt_other.output);
+  CHECK(ckpt_other.exit_code == 0);
+  CHECK_THAT(ckpt_other.output, Catch::Contains("checkpoint trained with 30 discs in a 16.0 m arena, played with 100 in 16.0 m "
+                                                "(discs up to 1.20 m/s, trained up to 0.80)"));
 }
 
 TEST_CASE("experiment ablation takes config overrides for every run and names the scene", "[cli][obstacles]") {

@@ -1,5 +1,5 @@
-// `mmrl eval --checkpoint`: a run's checkpoint played by the trainer's own network, for networks with no
-// ONNX export (encoder conv); on an exportable run it must give what the exported policy gives.
+// `mmrl eval --checkpoint`: a run's checkpoint played by the trainer's own network; it must give what the
+// exported policy gives, for the dense network and for encoder conv.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -64,9 +64,8 @@ TEST_CASE("eval --checkpoint plays a run as its exported policy does, and an enc
   const test::RunResult trained = test::run_cli(conv);
   INFO(trained.output);
   REQUIRE(trained.exit_code == 0);
-  CHECK_FALSE(fs::exists(obstacles + "/policy.onnx"));  // no export for it: the trainer evaluated the checkpoint
   const nlohmann::json at_end = read_json(obstacles + "/eval.json");
-  CHECK(at_end["controller"] == "checkpoint.pt");
+  CHECK(at_end["controller"] == "policy.onnx");  // exported, then evaluated through the ONNX evaluator
   std::vector<std::string> again = {"eval", "--db", db, "--episodes", "4", "--checkpoint", obstacles + "/checkpoint.pt",
                                     "--json", dir + "/conv.json"};
   REQUIRE(test::run_cli(again).exit_code == 0);
@@ -78,6 +77,7 @@ TEST_CASE("eval --checkpoint plays a run as its exported policy does, and an enc
   CHECK(both.exit_code != 0);
   CHECK_THAT(both.output, Catch::Contains("exactly one of --policy, --checkpoint or --controller"));
   const test::RunResult export_conv = test::run_cli({"export", "--run", obstacles, "--out", dir + "/conv.onnx"});
-  CHECK(export_conv.exit_code != 0);
-  CHECK_THAT(export_conv.output, Catch::Contains("no ONNX export"));
+  INFO(export_conv.output);
+  CHECK(export_conv.exit_code == 0);
+  CHECK(test::read_text(dir + "/conv.onnx") == test::read_text(obstacles + "/policy.onnx"));
 }

@@ -3,6 +3,10 @@
 #include <cstdio>
 #include <vector>
 
+#include <onnx/onnx_pb.h>
+
+#include "native/onnx/onnx_export.h"
+#include "native/onnx/onnx_policy.h"
 #include "native/ppo/agent.h"
 #include "native/ppo/grid_encoder.h"
 #include "native/ppo/trainer.h"
@@ -97,7 +101,19 @@ TEST_CASE("encoder conv trains on the obstacle task, round-trips checkpoints and
   ppo::Trainer dense(mlp, batch());
   CHECK_THROWS_WITH(dense.load_checkpoint(path), Catch::Contains("different config"));
   CHECK_THROWS_WITH(dense.init_from(path), Catch::Contains("encoder conv"));
-  CHECK_THROWS_WITH(straight.policy_weights(), Catch::Contains("no ONNX export"));
+
+  // Exported, the conv policy's graph gives the trainer's actions (the page plays this graph).
+  onnx_policy::PolicyWeights w = straight.policy_weights();
+  CHECK(w.grid.convs.size() == 2);
+  CHECK(w.grid.begin == ppo::sensor_grid(w.meta.observation_layout_json).begin);
+  ::onnx::ModelProto model;
+  onnx_policy::build_model(w, model);
+  std::string bytes;
+  model.SerializeToString(&bytes);
+  const auto exported = onnx_policy::OnnxPolicy::from_bytes(bytes, "conv policy", false);
+  std::vector<float> by_onnx(a.size());
+  exported.run(obs.data(), c.num_envs, by_onnx.data());
+  for (size_t k = 0; k < a.size(); ++k) CHECK(by_onnx[k] == Approx(a[k]).margin(1e-5));
 
   ppo::PpoConfig plane = c;
   plane.env = "plane";

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -135,4 +136,108 @@ TEST_CASE("parity fixture holds observations and the evaluator's actions", "[onn
   for (size_t k = 0; k < again.size(); ++k) CHECK(again[k] == Approx(actions[k]).margin(1e-6));
   std::remove(path.c_str());
   std::remove(fixture.c_str());
+}
+
+namespace {
+
+// Plain loops for what a grid-reading policy computes (policy_weights.h), to check the exported graph by.
+std::vector<float> reference_action(const onnx_policy::PolicyWeights& w, std::vector<float> x) {
+  const int d = w.observation_size();
+  for (int i = 0; i < d; ++i) x[i] = std::clamp((x[i] - w.obs_mean[i]) / w.obs_std[i], -w.obs_clip, w.obs_clip);
+  const onnx_policy::GridReading& g = w.grid;
+  std::vector<float> image(x.begin() + g.begin, x.begin() + g.begin + g.size());
+  int channels = g.planes, side = g.cells;
+  for (const onnx_policy::ConvLayer& c : g.convs) {
+    const int out_side = side - c.kernel + 1;
+    std::vector<float> next(static_cast<size_t>(c.out) * out_side * out_side);
+    for (int o = 0; o < c.out; ++o)
+      for (int r = 0; r < out_side; ++r)
+        for (int q = 0; q < out_side; ++q) {
+          float s = c.bias[o];
+          for (int ch = 0; ch < channels; ++ch)
+            for (int dy = 0; dy < c.kernel; ++dy)
+              for (int dx = 0; dx < c.kernel; ++dx)
+                s += image[(ch * side + r + dy) * side + q + dx] * c.weight[((o * c.in + ch) * c.kernel + dy) * c.kernel + dx];
+          next[(o * out_side + r) * out_side + q] = std::tanh(s);
+        }
+    image = std::move(next), channels = c.out, side = out_side;
+  }
+  std::vector<float> h = image;
+  h.insert(h.end(), x.begin(), x.begin() + g.begin);
+  h.insert(h.end(), x.begin() + g.begin + g.size(), x.end());
+  for (size_t l = 0; l < w.layers.size(); ++l) {
+    const onnx_policy::DenseLayer& layer = w.layers[l];
+    std::vector<float> y(layer.out);
+    for (int r = 0; r < layer.out; ++r) {
+      float s = layer.bias[r];
+      for (int c = 0; c < layer.in; ++c) s += layer.weight[static_cast<size_t>(r) * layer.in + c] * h[c];
+      y[r] = l + 1 < w.layers.size() ? std::tanh(s) : s;
+    }
+    h = std::move(y);
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("a grid-reading policy exports to Slice/Reshape/Conv/Flatten/Concat and runs as written out", "[onnx]") {
+  // The grid in the middle of the observation (values before and after it), 2 planes of 6 x 6 cells.
+  std::mt19937 rng(9);
+  std::normal_distribution<float> nd(0.0f, 0.5f);
+  auto random = [&](size_t count) {
+    std::vector<float> v(count);
+    for (float& x : v) x = nd(rng);
+    return v;
+  };
+  onnx_policy::PolicyWeights w;
+  const int before = 3, after = 4;
+  w.grid.begin = before, w.grid.planes = 2, w.grid.cells = 6;
+  const int d = before + w.grid.size() + after;
+  w.obs_mean = random(d);
+  w.obs_std.assign(d, 1.5f);
+  w.obs_clip = 5.0f;
+  w.grid.convs = {{2, 5, 3, random(5 * 2 * 9), random(5)}, {5, 7, 3, random(7 * 5 * 9), random(7)}};
+  const int dense_in = w.grid.dense_input_size(d);
+  CHECK(dense_in == 7 * 2 * 2 + before + after);
+  w.layers = {{dense_in, 10, random(10 * dense_in), random(10)}, {10, 12, random(12 * 10), random(12)}};
+  w.meta.env = "toy";
+  w.meta.observation_layout_json = "{}";
+  w.meta.action_layout_json = "{}";
+
+  const std::string path = "onnx_test_grid.onnx";
+  onnx_policy::export_onnx(w, path);
+  ::onnx::checker::check_model(path);
+  const auto policy = onnx_policy::OnnxPolicy::load(path);
+  std::remove(path.c_str());
+  REQUIRE(policy.observation_size() == d);
+
+  const int n = 5;
+  std::vector<float> obs = random(static_cast<size_t>(n) * d), actions(n * 12);
+  policy.run(obs.data(), n, actions.data());
+  for (int s = 0; s < n; ++s) {
+    const std::vector<float> want = reference_action(w, std::vector<float>(obs.begin() + s * d, obs.begin() + (s + 1) * d));
+    for (int j = 0; j < 12; ++j) CHECK(actions[s * 12 + j] == Approx(want[j]).margin(1e-5));
+  }
+
+  onnx_policy::PolicyWeights bad = w;
+  bad.grid.convs[1].in = 4;
+  CHECK_THROWS_WITH(onnx_policy::export_onnx(bad, path), Catch::Contains("convolution shapes do not chain"));
+  bad = w;
+  bad.grid.begin = d - 10;
+  CHECK_THROWS_WITH(onnx_policy::export_onnx(bad, path), Catch::Contains("does not fit the observation"));
+
+  // A padded or strided Conv is not what the evaluator computes: refused by name.
+  ::onnx::ModelProto model;
+  onnx_policy::build_model(w, model);
+  for (auto& node : *model.mutable_graph()->mutable_node())
+    if (node.op_type() == "Conv") {
+      auto* pads = node.add_attribute();
+      pads->set_name("pads");
+      pads->set_type(::onnx::AttributeProto::INTS);
+      for (int i = 0; i < 4; ++i) pads->add_ints(1);
+      break;
+    }
+  std::string padded;
+  model.SerializeToString(&padded);
+  CHECK_THROWS_WITH(onnx_policy::OnnxPolicy::from_bytes(padded, "model", false), Catch::Contains("Conv attribute 'pads'"));
 }
