@@ -59,6 +59,21 @@ void print_scene_notice(const char* what, const ObstacleFieldConfig& trained, co
   std::printf("\n");
 }
 
+// The sensor's predicted planes an obstacle policy observes (its layout's sensor_lookahead_j params): the
+// sensor is what the policy reads, so it is played with its own, whatever the scene.
+std::vector<float> policy_sensor_lookahead(const onnx_policy::OnnxPolicy& policy) {
+  const nlohmann::json layout = nlohmann::json::parse(policy.metadata().observation_layout_json, nullptr, false);
+  std::vector<float> times;
+  if (layout.is_discarded() || !layout.contains("params") || !layout["params"].is_object()) return SensorConfig{}.lookahead;
+  const auto& p = layout["params"];
+  for (int j = 0; p.contains("sensor_lookahead_" + std::to_string(j)); ++j) {
+    const auto& t = p["sensor_lookahead_" + std::to_string(j)];
+    if (!t.is_number()) break;
+    times.push_back(t.get<float>());
+  }
+  return times;
+}
+
 // The observation layout the policy must have. Its scene parameters (disc count, arena) name the scene it was
 // trained in; they do not change what it observes, so an obstacle policy may be played in another scene (said
 // on stdout): the comparison then takes them from the policy, everything else from the env.
@@ -102,6 +117,8 @@ void run_eval(const EvalArgs& a) {
   // obstacles: at the hardest level, as the trainer's final evaluation
   tasks::TaskOptions options;
   options.field = a.scene;
+  if (env == "obstacles" && !a.checkpoint.empty()) options.sensor_lookahead = trained.sensor_lookahead;
+  if (env == "obstacles" && policy && policy->metadata().env == env) options.sensor_lookahead = policy_sensor_lookahead(*policy);
   auto batch = tasks::make_eval_batch(env, db, index, a.episodes, options);
   const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, a.controller.empty()), a.click);
   eval::Controller controller;

@@ -263,7 +263,9 @@ void run_ablation(Options o, cli::RankJob& job) {
   md << "# Obstacle task ablation\n\n" << o.seeds << " seed(s) x " << o.steps << " env steps per configuration; "
      << "teacher " << (base.teacher.empty() ? "off" : base.teacher) << "; scene " << base.obstacle_count
      << " discs in a " << fmt("%.1f", base.obstacle_arena) << " m arena at up to " << fmt("%.2f", base.obstacle_max_speed)
-     << " m/s; ";
+     << " m/s; sensor planes: now";
+  for (float t : base.sensor_lookahead) md << ", +" << fmt("%.2g", t) << " s";
+  md << "; ";
   for (const std::string& s : o.sets) md << "`--set " << s << "`; ";
   md
      << o.eval_episodes << " fixed evaluation episodes at level 10 (eval seed " << base.eval_seed

@@ -30,7 +30,7 @@ void for_each_field(Config& c, F&& f) {
   f("eval_episodes", c.eval_episodes); f("eval_seed", c.eval_seed); f("checkpoint_every", c.checkpoint_every);
   f("hit_reward", c.hit_reward); f("curriculum", c.curriculum);
   f("obstacle_count", c.obstacle_count); f("obstacle_arena", c.obstacle_arena);
-  f("obstacle_max_speed", c.obstacle_max_speed);
+  f("obstacle_max_speed", c.obstacle_max_speed); f("sensor_lookahead", c.sensor_lookahead);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
 }
@@ -186,6 +186,13 @@ void validate(const PpoConfig& c) {
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("config: obstacle_count / obstacle_arena / obstacle_max_speed: ") + e.what());
   }
+  SensorConfig sensor;
+  sensor.lookahead = c.sensor_lookahead;
+  try {
+    mmrl::validate(sensor);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("config: sensor_lookahead: ") + e.what());
+  }
 }
 
 tasks::TaskOptions task_options(const PpoConfig& c) {
@@ -195,6 +202,7 @@ tasks::TaskOptions task_options(const PpoConfig& c) {
   o.field.count = c.obstacle_count;
   o.field.arena = c.obstacle_arena;
   o.field.max_speed = c.obstacle_max_speed;
+  o.sensor_lookahead = c.sensor_lookahead;
   return o;
 }
 

@@ -61,6 +61,9 @@ struct PpoConfig {
   int obstacle_count = 100;
   float obstacle_arena = 16.0f;      // side of the square arena, metres
   float obstacle_max_speed = 0.8f;   // m/s at level 10
+  // Seconds ahead of the sensor's predicted planes (SensorConfig::lookahead); [] = the paper's sensor of the
+  // discs now only (98 observed values). A policy's observation layout names them.
+  std::vector<float> sensor_lookahead = {0.5f, 1.0f, 1.5f};
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading

@@ -119,6 +119,7 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
     ObstacleEnvConfig config;
     config.hit_reward = options.hit_reward;
     config.field = options.field;
+    config.sensor.lookahead = options.sensor_lookahead;
     return std::make_unique<CurriculumBatch>(db, index, n, config, options.curriculum);
   }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);

@@ -3,7 +3,10 @@
 #include <functional>
 
 #include "native/tasks/batch_env.h"
+#include <vector>
+
 #include "shared/env/obstacle_field.h"
+#include "shared/env/sensor.h"
 #include "shared/search/search.h"
 
 namespace mmrl::tasks {
@@ -23,6 +26,7 @@ struct TaskOptions {
   bool hit_reward = true;
   bool curriculum = true;
   ObstacleFieldConfig field;  // the discs: count, arena, sizes, speed
+  std::vector<float> sensor_lookahead = SensorConfig{}.lookahead;  // seconds of the predicted planes
 };
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options);

@@ -131,6 +131,23 @@ TEST_CASE("an obstacle policy names the scene it trained in and plays in another
                                                 "(discs up to 1.20 m/s, trained up to 0.80)"));
 }
 
+TEST_CASE("an obstacle policy with the paper's sensor (sensor_lookahead []) is evaluated with it", "[cli][obstacles]") {
+  const std::string dir = test::scratch("paper_sensor");
+  const test::RunResult t = test::run_cli({"train", "--env", "obstacles", "--steps", "256", "--threads", "1", "--quiet",
+                                           "--set", "num_envs=8", "--set", "rollout_steps=16", "--set", "teacher=",
+                                           "--set", "eval_episodes=4", "--set", "sensor_lookahead=[]", "--db", small_db(),
+                                           "--out", dir});
+  INFO(t.output);
+  REQUIRE(t.exit_code == 0);
+  for (const std::string& what : {std::string("--policy"), std::string("--checkpoint")}) {
+    const std::string file = dir + (what == "--policy" ? "/policy.onnx" : "/checkpoint.pt");
+    const test::RunResult r = test::run_cli({"eval", what, file, "--episodes", "4", "--db", small_db()});
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("success ratio"));
+  }
+}
+
 TEST_CASE("experiment ablation takes config overrides for every run and names the scene", "[cli][obstacles]") {
   const std::string dir = test::scratch("ablation_set");
   const test::RunResult r = test::run_cli({"experiment", "ablation", "--steps", "128", "--seeds", "1", "--threads", "1",
@@ -143,5 +160,6 @@ TEST_CASE("experiment ablation takes config overrides for every run and names th
     CHECK_THAT(config, Catch::Contains("\"obstacle_count\": 30"));
   }
   CHECK_THAT(test::read_text(dir + "/results.md"), Catch::Contains("scene 30 discs in a 16.0 m arena"));
+  CHECK_THAT(test::read_text(dir + "/results.md"), Catch::Contains("sensor planes: now, +0.5 s, +1 s, +1.5 s"));
   refused({"experiment", "ablation", "--steps", "128", "--set", "nope=1", "--out", dir + "-bad"}, "unknown key 'nope'");
 }

@@ -97,3 +97,24 @@ TEST_CASE("the obstacle scene keys reach the task's envs and are checked", "[ppo
   CHECK_THROWS_WITH(apply_override(bad_arena, "obstacle_arena=0"), Catch::Contains("arena must be > 0"));
   CHECK_THROWS_WITH(apply_override(bad_speed, "obstacle_max_speed=1e9"), Catch::Contains("obstacle_max_speed"));
 }
+
+TEST_CASE("sensor_lookahead sets the sensor's predicted planes, none gives the paper's sensor", "[ppo][config][obstacles]") {
+  const mmrl::Database db = mmrl::build_default_database(7, 1.0, true);
+  const mmrl::SearchIndex index(db);
+  auto observed = [&](const PpoConfig& c) {
+    return mmrl::tasks::make_task_batch("obstacles", db, index, 2, task_options(c))->observation_size();
+  };
+  PpoConfig paper, two;
+  CHECK(observed(paper) == 15 + 2 + 4 * 81);  // the default: now and +0.5, +1, +1.5 s
+  apply_override(paper, "sensor_lookahead=[]");
+  CHECK(config_from_json(to_json(paper)).sensor_lookahead.empty());
+  CHECK(observed(paper) == 98);
+  apply_override(two, "sensor_lookahead=[1, 2]");
+  CHECK(observed(two) == 15 + 2 + 3 * 81);
+  CHECK(mmrl::tasks::make_task_batch("obstacles", db, index, 2, task_options(two))
+            ->observation_layout_json()
+            .find("\"sensor_lookahead_1\":2") != std::string::npos);
+  PpoConfig bad;
+  CHECK_THROWS_WITH(apply_override(bad, "sensor_lookahead=[0.5, 9]"), Catch::Contains("sensor_lookahead"));
+  CHECK_THROWS_WITH(apply_override(bad, "sensor_lookahead=0.5"), Catch::Contains("wrong type"));
+}
