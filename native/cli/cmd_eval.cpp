@@ -44,7 +44,7 @@ struct EvalArgs {
   uint64_t noise_seed = 1;
   PlannerConfig planner;
   uint64_t seed = 1000003;  // the trainer's default eval_seed
-  bool quality = true;      // plane: the motion-quality report (native/eval/quality_eval.h)
+  bool quality = true;      // the motion-quality report (native/eval/quality_eval.h)
   cli::ClickRuleOptions click;  // plane: the page's click rules, as the policy's goal is presented and in quality episodes
   ObstacleFieldConfig scene;    // obstacles: the discs (a policy plays in the scene it was trained in)
 };
@@ -174,13 +174,23 @@ void run_eval(const EvalArgs& a) {
   }
   std::printf("  eval wall time    %.2f s\n", r.seconds);
   nlohmann::json out = nlohmann::json::parse(eval::eval_json(label, r));
-  if (a.quality && env == "plane") {
+  if (a.quality) {
     eval::QualityEvalOptions qo;
     qo.episodes = a.episodes;
     qo.seed = a.seed;
     qo.click = click;
+    // The obstacle task's episodes as the eval batch plays them (scene, sensor, level 10); on success the
+    // arrival query plays, as the page's obstacle mode does (no braking, no goal presentation).
+    ObstacleEnvConfig scene;
+    scene.field = options.field;
+    scene.sensor.lookahead = options.sensor_lookahead;
+    scene.hit_reward = options.hit_reward;
+    if (env == "obstacles") {
+      qo.click = ClickTargetRule{};
+      qo.click.arrival.radius = scene.success_radius;
+    }
     const eval::QualityEvalResult q =
-        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index), controller, qo);
+        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index, PlaneEnvConfig{}, scene), controller, qo);
     const MotionQuality data = captured_quality(db).report();
     const std::string who = a.controller.empty() ? "policy" : a.controller;
     std::printf("%s", format_quality_table({{who, &q.motion, &q.arrival},
@@ -241,7 +251,7 @@ mmrl::cli::Registrar reg("eval", [](CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", a->cache, "where the default database is cached")->capture_default_str();
   cmd->add_option("--json", a->json, "also write the figures as JSON here");
-  cmd->add_flag("!--no-quality", a->quality, "plane: skip the motion-quality report (a second pass with the full pose)");
+  cmd->add_flag("!--no-quality", a->quality, "skip the motion-quality report (a second pass with the full pose)");
   cmd->callback([a] { run_eval(*a); });
 });
 

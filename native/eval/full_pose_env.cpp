@@ -7,7 +7,7 @@
 namespace mmrl::eval {
 
 tasks::EnvMaker full_pose_env_maker(const std::string& env_name, const Database& db, const SearchIndex& index,
-                                  const PlaneEnvConfig& plane) {
+                                  const PlaneEnvConfig& plane, const ObstacleEnvConfig& obstacles) {
   const Database* d = &db;
   const SearchIndex* ix = &index;
   if (env_name == "plane") {
@@ -16,7 +16,7 @@ tasks::EnvMaker full_pose_env_maker(const std::string& env_name, const Database&
     return [d, ix, c] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix, c)); };
   }
   if (env_name == "obstacles") {
-    ObstacleEnvConfig c;
+    ObstacleEnvConfig c = obstacles;
     c.matcher.full_pose = true;
     return [d, ix, c] { return std::unique_ptr<Env>(new ObstacleEnv(*d, *ix, c)); };
   }

@@ -41,3 +41,28 @@ TEST_CASE("quality episodes agree with evaluate and measure the foot-locked pose
   CHECK(without.shown.frames == 0);
   CHECK(without.motion.foot_skate.mean == Approx(q.motion.foot_skate.mean));
 }
+
+TEST_CASE("obstacle quality episodes are the eval batch's episodes at level 10", "[eval][quality][obstacles]") {
+  const Database db = build_default_database(7, 3.0, true);
+  const SearchIndex index(db);
+  const int episodes = 8;
+  const uint64_t seed = 777;
+  tasks::TaskOptions options;
+  options.field.count = 40;  // a scene other than the default: the quality episodes must follow it
+  auto batch = tasks::make_eval_batch("obstacles", db, index, episodes, options);
+  const eval::EvalResult plain = eval::evaluate(*batch, eval::baseline_controller(), seed, batch->step_seconds());
+
+  ObstacleEnvConfig scene;
+  scene.field = options.field;
+  eval::QualityEvalOptions o;
+  o.episodes = episodes;
+  o.seed = seed;
+  o.click = ClickTargetRule{};
+  const eval::QualityEvalResult q = eval::evaluate_quality(
+      eval::full_pose_env_maker("obstacles", db, index, PlaneEnvConfig{}, scene), eval::baseline_controller(), o);
+  CHECK(q.arrival.successes == static_cast<int>(plain.success_ratio * episodes + 0.5));
+  CHECK(q.arrival.successes < episodes);  // some baseline walks end on a disc: those episodes end there too
+  REQUIRE(q.motion.frames > 0);
+  CHECK(q.motion.foot_skate.samples > 0);
+  CHECK(q.shown.frames == q.motion.frames);
+}
