@@ -121,7 +121,7 @@ void run_eval(const EvalArgs& a) {
   if (env == "obstacles" && policy && policy->metadata().env == env) options.sensor_lookahead = policy_sensor_lookahead(*policy);
   auto batch = tasks::make_eval_batch(env, db, index, a.episodes, options);
   const ClickTargetRule click = cli::with_options(plane_click_rule(PlaneEnvConfig{}, a.controller.empty()), a.click);
-  eval::Controller controller;
+  eval::Controller base;  // the controller itself; `played` adds action noise and the search
   std::string label;
   std::unique_ptr<ppo::Trainer> trainer;  // --checkpoint: the trainer's own network plays
   if (!a.checkpoint.empty()) {
@@ -131,30 +131,35 @@ void run_eval(const EvalArgs& a) {
     trainer = std::make_unique<ppo::Trainer>(trained, tasks::make_task_batch(env, db, index, trained.num_envs, ppo::task_options(trained)));
     trainer->load_checkpoint(a.checkpoint);
     if (env == "obstacles") print_scene_notice("checkpoint", ppo::task_options(trained).field, options.field);
-    controller = [t = trainer.get()](tasks::BatchEnv&, const float* obs, int n, float* act) { t->act_mean(obs, n, act); };
+    base = [t = trainer.get()](tasks::BatchEnv&, const float* obs, int n, float* act) { t->act_mean(obs, n, act); };
     label = a.checkpoint;
-    if (env == "plane") controller = eval::with_goal_presentation(std::move(controller), click.present_distance);
+    if (env == "plane") base = eval::with_goal_presentation(std::move(base), click.present_distance);
   } else if (policy) {
     policy->check_compatible(env, layout_to_check(*policy, env, options, batch->observation_layout_json()), db.id);
-    controller = eval::onnx_controller(*policy);
+    base = eval::onnx_controller(*policy);
     label = a.policy;
     if (env == "plane")  // the page's presentation of far goals (a no-op on goals the task trains on)
-      controller = eval::with_goal_presentation(std::move(controller), click.present_distance);
+      base = eval::with_goal_presentation(std::move(base), click.present_distance);
   } else {
-    controller = a.controller == "planner" ? eval::planner_controller(a.planner) : eval::baseline_controller();
+    base = a.controller == "planner" ? eval::planner_controller(a.planner) : eval::baseline_controller();
     label = a.controller;
   }
-  controller = eval::with_action_noise(std::move(controller), a.action_noise, a.noise_seed);
   if (a.action_noise > 0) label += " + action noise " + std::to_string(a.action_noise);
-  auto search_log = std::make_shared<eval::SearchLog>();
-  if (a.proposals > 0) {
-    if (env != "obstacles") throw std::runtime_error("eval: --proposals needs the obstacle task");
+  if (a.proposals > 0 && env != "obstacles") throw std::runtime_error("eval: --proposals needs the obstacle task");
+  if (a.proposals > 0) label += " + search of " + std::to_string(a.proposals) + " proposals";
+  // Noise and the search draw random numbers: each pass gets its own draws from the same seed. With noise the
+  // quality pass plays the evaluation's episodes; the search draws only where a proposal fails its look-ahead,
+  // and on episodes that have ended too, so with it the quality episodes may part from the evaluation's.
+  auto played = [&](std::shared_ptr<eval::SearchLog> log) {
+    eval::Controller c = eval::with_action_noise(base, a.action_noise, a.noise_seed);
+    if (a.proposals <= 0) return c;
     ProposalSearchConfig search = a.search;
     search.proposals = a.proposals;
     search.look.horizon = a.planner.horizon;
-    controller = eval::with_proposal_search(std::move(controller), search, a.noise_seed, search_log);
-    label += " + search of " + std::to_string(a.proposals) + " proposals";
-  }
+    return eval::with_proposal_search(std::move(c), search, a.noise_seed, std::move(log));
+  };
+  auto search_log = std::make_shared<eval::SearchLog>();
+  const eval::Controller controller = played(search_log);
   std::string where = env;  // the scene too, when it is not the task's own
   if (env == "obstacles" && (a.scene.count != ObstacleFieldConfig{}.count || a.scene.arena != ObstacleFieldConfig{}.arena ||
                              a.scene.max_speed != ObstacleFieldConfig{}.max_speed)) {
@@ -190,7 +195,8 @@ void run_eval(const EvalArgs& a) {
       qo.click.arrival.radius = scene.success_radius;
     }
     const eval::QualityEvalResult q =
-        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index, PlaneEnvConfig{}, scene), controller, qo);
+        eval::evaluate_quality(eval::full_pose_env_maker(env, db, index, PlaneEnvConfig{}, scene),
+                               played(std::make_shared<eval::SearchLog>()), qo);
     const MotionQuality data = captured_quality(db).report();
     const std::string who = a.controller.empty() ? "policy" : a.controller;
     std::printf("%s", format_quality_table({{who, &q.motion, &q.arrival},
