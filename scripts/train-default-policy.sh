@@ -16,14 +16,9 @@ case "$set_name/$env" in
     mmrl train --env plane --steps 300000 --threads 1 --seed 1 --db "$db" --out runs/plane-default
     cp runs/plane-default/policy.onnx web/public/policies/plane.onnx ;;
   default/obstacles)
-    # 1. The planner-taught recipe (configs/obstacles.json: 2 threads), 3 M steps.
-    mmrl train --env obstacles --config configs/obstacles.json --seed 2 --db "$db" --out runs/obstacles-base
-    # 2-3. Fine-tuned with its own run-time search as the teacher (--init: a new run from that policy),
-    # 1 M then 2 M steps.
-    ft=(--env obstacles --config configs/obstacles.json --set teacher=search --set learning_rate=0.0003 --db "$db")
-    mmrl train "${ft[@]}" --seed 2 --init runs/obstacles-base/checkpoint.pt --steps 1000000 --set bc_steps=1000000 \
-      --out runs/obstacles-search1
-    mmrl train "${ft[@]}" --seed 3 --init runs/obstacles-search1/checkpoint.pt --steps 2000000 --set bc_steps=2000000 \
+    # The planner-taught recipe (configs/obstacles.json: 2 threads), 3 M steps, the sensor read by two
+    # convolutions (encoder conv; docs/POLICIES.md, "Obstacles").
+    mmrl train --env obstacles --config configs/obstacles.json --set encoder=conv --seed 2 --db "$db" \
       --out runs/obstacles-default
     cp runs/obstacles-default/policy.onnx web/public/policies/obstacles.onnx ;;
   cmu/plane)
