@@ -12,8 +12,11 @@
 namespace mmrl {
 
 struct FootLockConfig {
-  float unlock_radius = 0.2f;    // m: a lock this far from the animated point is let go
-  float blend_halflife = 0.1f;   // s: how fast an unlocked foot returns to the animation
+  // m: a lock this far from the animated point is let go. A transition inside a stance moves the animated
+  // foot by up to a stride from where it was planted; letting go at 0.2 m slid the foot back mid-stance.
+  float unlock_radius = 0.4f;
+  float blend_halflife = 0.1f;     // s: how fast an unlocked foot returns to the animation
+  float toe_pivot_max = 0.7854f;   // rad (45 degrees): the most the foot turns about a held toe
 };
 
 class FootLock {

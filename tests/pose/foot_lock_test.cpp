@@ -106,3 +106,74 @@ TEST_CASE("skinning: the rest pose maps to itself, a posed skeleton moves every 
       }
   }
 }
+
+// The animation's body drifts forward over a planted foot, as after a transition that lands later in a stance:
+// the held toe ends up behind what the straight leg reaches.
+TEST_CASE("foot lock: a toe held behind the leg's reach stays on its lock, the heel lifting at most toe_pivot_max",
+          "[pose][footlock]") {
+  const Database& db = pose_db();
+  const int J = db.joints(), toe = db.roles.left_toe;
+  REQUIRE(toe >= 0);
+  int f = -1;
+  for (int k = 0; k < db.frames && f < 0; ++k)
+    if (db.contacts[k][0] && db.contacts[k][1]) f = k;  // both feet down: the foot is under the body
+  REQUIRE(f >= 0);
+  std::vector<Vec3> P0(J), P(J);
+  std::vector<Quat> R0(J), R(J);
+  database_global_pose(db, f, false, P0.data(), R0.data());
+  const Vec3 forward = R0[0] * Vec3::UnitZ();
+  FootLockConfig config;
+  FootLock lock(db, config);
+  const float dt = 1.0f / db.fps;
+  double worst_off = 0, worst_turn = 0, worst_stretch = 0;
+  int frames = 0;
+  // 35 cm over 0.6 s: within the unlock radius, beyond the straight leg's reach.
+  for (int k = 0; k <= 35; ++k, ++frames) {
+    for (int j = 0; j < J; ++j) P[j] = P0[j] + forward * (0.01f * k), R[j] = R0[j];
+    lock.apply(f, dt, P.data(), R.data());
+    REQUIRE(lock.locked(0));
+    worst_off = std::max<double>(worst_off, (P[toe] - lock.lock_point(0)).norm());
+    worst_turn = std::max<double>(worst_turn, R[db.roles.left_foot].angularDistance(R0[db.roles.left_foot]));
+    for (int j = 1; j < J; ++j) {
+      const int p = db.skeleton.parents[j];
+      worst_stretch = std::max<double>(worst_stretch, std::abs((P[j] - P[p]).norm() - (P0[j] - P0[p]).norm()));
+    }
+  }
+  // How far the straight leg falls short: the ankle the toe's lock needs without turning the foot.
+  const Vec3 need = lock.lock_point(0) + (P0[db.roles.left_foot] - P0[toe]) - (P0[db.roles.left_upper_leg] + forward * 0.35f);
+  const float leg = (P0[db.roles.left_knee] - P0[db.roles.left_upper_leg]).norm() + (P0[db.roles.left_foot] - P0[db.roles.left_knee]).norm();
+  INFO("ankle needed " << need.norm() << " m from the hip, leg " << leg << " m; toe off its lock by at most " << worst_off
+                       << " m, foot turned by at most " << worst_turn << " rad");
+  REQUIRE(need.norm() > leg);  // the case is one the straight leg cannot reach
+  CHECK(worst_off < 0.002);
+  CHECK(worst_turn <= config.toe_pivot_max + 1e-3);
+  CHECK(worst_turn > 0.05);
+  CHECK(worst_stretch < 1e-4);
+}
+
+TEST_CASE("foot lock: toe_pivot_max bounds the turn, a lock out of reach even then lets the toe go", "[pose][footlock]") {
+  const Database& db = pose_db();
+  const int J = db.joints(), toe = db.roles.left_toe;
+  int f = -1;
+  for (int k = 0; k < db.frames && f < 0; ++k)
+    if (db.contacts[k][0] && db.contacts[k][1]) f = k;
+  REQUIRE(f >= 0);
+  std::vector<Vec3> P0(J), P(J);
+  std::vector<Quat> R0(J), R(J);
+  database_global_pose(db, f, false, P0.data(), R0.data());
+  const Vec3 forward = R0[0] * Vec3::UnitZ();
+  FootLockConfig config;
+  config.toe_pivot_max = 0.2f;
+  FootLock lock(db, config);
+  double worst_turn = 0, last_off = 0;
+  for (int k = 0; k <= 35; ++k) {
+    for (int j = 0; j < J; ++j) P[j] = P0[j] + forward * (0.01f * k), R[j] = R0[j];
+    lock.apply(f, 1.0f / db.fps, P.data(), R.data());
+    worst_turn = std::max<double>(worst_turn, R[db.roles.left_foot].angularDistance(R0[db.roles.left_foot]));
+    last_off = (P[toe] - lock.lock_point(0)).norm();
+  }
+  INFO("turn " << worst_turn << " rad, toe off its lock " << last_off << " m");
+  CHECK(worst_turn <= 0.2 + 1e-3);
+  CHECK(last_off > 0.005);
+  CHECK_THROWS_AS(FootLock(db, FootLockConfig{0.4f, 0.1f, -1.0f}), std::invalid_argument);
+}
