@@ -41,8 +41,8 @@ Matcher::Matcher(const Database& db, const SearchIndex& index, MatcherConfig con
   if (!(db.fps > 0.0f)) throw std::invalid_argument("Matcher: database fps must be positive");
   if (!index.database() || index.database()->frames != db.frames)
     throw std::invalid_argument("Matcher: search index was not built on this database");
-  if (!(config.search_interval >= 0.0f) || !(config.inertialize_halflife > 0.0f) || !(config.root_display_halflife >= 0.0f))
-    throw std::invalid_argument("Matcher: search_interval and root_display_halflife must be >= 0 and inertialize_halflife > 0");
+  if (!(config.search_interval >= 0.0f) || !(config.inertialize_halflife > 0.0f))
+    throw std::invalid_argument("Matcher: search_interval must be >= 0 and inertialize_halflife > 0");
   const size_t n = static_cast<size_t>(db.frames);
   check_size(db.features.size(), n * feature::kDims, "features");
   check_size(db.searchable.size(), n, "searchable");
@@ -83,9 +83,6 @@ void Matcher::reset(int frame, const Vec3& position, float yaw) {
   search_seconds_ = 0.0;
   for (auto* v : {&offset_positions_, &offset_velocities_, &offset_rotations_, &offset_angular_velocities_})
     std::fill(v->begin(), v->end(), Vec3::Zero());
-  for (Vec3* v : {&root_offset_position_, &root_offset_velocity_, &root_offset_acceleration_, &yaw_offset_,
-                  &yaw_offset_rate_, &yaw_offset_acceleration_})
-    v->setZero();
   if (config_.full_pose) update_pose();
 }
 
@@ -141,10 +138,6 @@ SearchResult Matcher::finish_search(const SearchResult& best) {
   const FrameRange r = clip_range_of(*db_, frame_);
   const bool adjacent = db_->searchable[frame_] && best.frame >= r.start && best.frame < r.stop &&
                         std::abs(best.frame - frame_) <= kAdjacentFrames;
-  // Experiment: a transition whose root velocity step exceeds max_velocity_step is not taken.
-  if (!adjacent && config_.max_velocity_step > 0.0f && db_->searchable[frame_] &&
-      (db_->root_velocities[best.frame] - db_->root_velocities[frame_]).norm() > config_.max_velocity_step)
-    return SearchResult{frame_, best.cost};
   if (!adjacent) transition_to(best.frame);
   return best;
 }
@@ -177,13 +170,6 @@ void Matcher::inertialize_to(int dst) {
   inertialize_transition(offset_positions_[1], offset_velocities_[1], db.hip_positions[frame_],
                          (db.hip_positions[s.b] - db.hip_positions[s.a]) * fps, db.hip_positions[dst],
                          (db.hip_positions[d.b] - db.hip_positions[d.a]) * fps);
-  // The root: it does not jump, but its velocity and yaw rate switch from the source frame's to the
-  // destination's; the shown root keeps the source's and eases onto the simulated root.
-  if (config_.root_display_halflife > 0.0f) {
-    root_offset_velocity_ += root_rotation_ * (db.root_velocities[frame_] - db.root_velocities[dst]);
-    root_offset_velocity_.y() = 0.0f;
-    yaw_offset_rate_.y() += db.root_angular_velocities[frame_].y() - db.root_angular_velocities[dst].y();
-  }
   // Every local rotation below the root.
   for (int j = 1; j < db.joints(); ++j) {
     const Vec3 src_w = angular_velocity(db.rotation(s.a, j), db.rotation(s.b, j), 1.0f / fps);
@@ -198,10 +184,6 @@ void Matcher::decay_offsets(float dt) {
   decay_spring_damper_exact(offset_positions_[1], offset_velocities_[1], h, dt);
   for (int j = 1; j < db_->joints(); ++j)
     decay_spring_damper_exact(offset_rotations_[j], offset_angular_velocities_[j], h, dt);
-  if (config_.root_display_halflife > 0.0f) {
-    decay_jerk_damper_exact(root_offset_position_, root_offset_velocity_, root_offset_acceleration_, config_.root_display_halflife, dt);
-    decay_jerk_damper_exact(yaw_offset_, yaw_offset_rate_, yaw_offset_acceleration_, config_.root_display_halflife, dt);
-  }
 }
 
 void Matcher::step_root(float dt) {
@@ -252,8 +234,8 @@ void Matcher::advance(float dt) {
 void Matcher::update_pose() {
   const Database& db = *db_;
   const int J = db.joints();
-  local_positions_[0] = root_position_ + root_offset_position_;
-  local_rotations_[0] = (quat_from_heading(yaw_offset_.y()) * root_rotation_).normalized();
+  local_positions_[0] = root_position_;
+  local_rotations_[0] = root_rotation_;
   local_positions_[1] = db.hip_positions[frame_] + offset_positions_[1];
   for (int j = 2; j < J; ++j) local_positions_[j] = db.skeleton.offsets[j];
   for (int j = 1; j < J; ++j)

@@ -14,11 +14,6 @@ struct MatcherConfig {
   float inertialize_halflife = 0.1f;  // seconds
   bool full_pose = true;              // false: fast path, only root + frame index advance
   float transition_cost_bias = 0.0f;  // a search must beat the current frame's cost by this much
-  // Full path, display only: the root shown (joint 0 of the pose) absorbs the step in the root's velocity
-  // and yaw rate at a transition and returns onto the simulated root with this halflife (0 = the root
-  // shown is the simulated one). root_position()/root_rotation(), what the env reads, are unaffected.
-  float root_display_halflife = 0.0f;
-  float max_velocity_step = 0.0f;  // m/s, experiment (0 = off)
 };
 
 class Matcher {
@@ -103,10 +98,6 @@ class Matcher {
   // hips translation, every joint >= 1 a rotation (scaled angle-axis). Full path only.
   std::vector<Vec3> offset_positions_, offset_velocities_;
   std::vector<Vec3> offset_rotations_, offset_angular_velocities_;
-  // The root shown minus the simulated root: world position (x, z) and yaw (y of a scaled angle-axis),
-  // each with its velocity and acceleration (decay_jerk_damper_exact). Full path only.
-  Vec3 root_offset_position_ = Vec3::Zero(), root_offset_velocity_ = Vec3::Zero(), root_offset_acceleration_ = Vec3::Zero();
-  Vec3 yaw_offset_ = Vec3::Zero(), yaw_offset_rate_ = Vec3::Zero(), yaw_offset_acceleration_ = Vec3::Zero();
   std::vector<Vec3> local_positions_;
   std::vector<Quat> local_rotations_;
   std::vector<Vec3> world_positions_;

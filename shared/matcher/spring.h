@@ -19,20 +19,6 @@ inline void decay_spring_damper_exact(Vec3& x, Vec3& v, float halflife, float dt
   v = eydt * (v - j1 * y * dt);
 }
 
-// Decays x to zero with continuous velocity v and acceleration a: a triple pole at -y, solved exactly over dt.
-// Started from (0, dv, 0) - a velocity step absorbed - it gives back the step with an acceleration that starts
-// at zero and peaks at about 0.8 y dv, where the second-order decay above jumps at once to 2 y dv.
-inline void decay_jerk_damper_exact(Vec3& x, Vec3& v, Vec3& a, float halflife, float dt) {
-  const float y = halflife_to_damping(halflife) / 2.0f;
-  // x(t) = e^{-yt} (c0 + c1 t + c2 t^2)
-  const Vec3 c0 = x, c1 = v + y * x, c2 = 0.5f * (a + 2.0f * y * v + y * y * x);
-  const float e = std::exp(-y * dt), t = dt;
-  const Vec3 d0 = c1 - y * c0, d1 = 2.0f * c2 - y * c1, d2 = -y * c2;  // v(t) = e^{-yt} (d0 + d1 t + d2 t^2)
-  x = e * (c0 + t * (c1 + t * c2));
-  v = e * (d0 + t * (d1 + t * d2));
-  a = e * ((d1 - y * d0) + t * ((2.0f * d2 - y * d1) + t * (-y * d2)));
-}
-
 // Velocity spring towards a goal velocity (Holden's simple_spring_damper_exact on x = velocity).
 inline void velocity_spring_update(Vec3& position, Vec3& velocity, Vec3& acceleration, const Vec3& goal_velocity,
                                    float halflife, float dt) {

@@ -42,7 +42,7 @@ QualityMeter::QualityMeter(const Database& db, QualityThresholds thresholds)
 
 void QualityMeter::add(const Matcher& m) {
   if (!m.config().full_pose) throw std::logic_error("QualityMeter: the matcher plays without its pose (full_pose off)");
-  add(PlayedFrame{m.frame(), m.world_positions().data(), m.world_rotations()[0]});  // the root shown
+  add(PlayedFrame{m.frame(), m.world_positions().data(), m.root_rotation()});
 }
 
 void QualityMeter::add(const PlayedFrame& p) {
