@@ -35,6 +35,15 @@ FramePair difference_frames(const Database& db, int f) {
 
 }  // namespace
 
+bool Matcher::keepable(int f) const {
+  if (db_->searchable[f]) return true;
+  const FrameRange r = clip_range_of(*db_, f);
+  const int last = r.stop - 1;
+  if (f >= last) return false;
+  const Vec3& v = db_->root_velocities[last];
+  return std::hypot(v.x(), v.z()) < kRestSpeed && std::abs(db_->root_angular_velocities[last].y()) < kRestYawRate;
+}
+
 Matcher::Matcher(const Database& db, const SearchIndex& index, MatcherConfig config)
     : db_(&db), index_(&index), config_(config) {
   if (db.frames <= 0) throw std::invalid_argument("Matcher: empty database");
@@ -109,10 +118,10 @@ SearchResult Matcher::search_with(const float* trajectory12) {
   float q[feature::kDims];
   build_query(trajectory12, q);
   auto t0 = std::chrono::steady_clock::now();
-  // The frame playing is the candidate to beat (by the bias); it can only be kept if searchable.
+  // The frame playing is the candidate to beat (by the bias), if it may be kept (keepable).
   SearchResult current;
   float current_cost = std::numeric_limits<float>::infinity();
-  if (db_->searchable[frame_]) {
+  if (keepable(frame_)) {
     current_cost = feature_cost(db_->feature(frame_), q);
     current = {frame_, current_cost - config_.transition_cost_bias};
   }
@@ -126,7 +135,7 @@ SearchResult Matcher::search_with(const float* trajectory12) {
 
 SearchResult Matcher::take_search_result(SearchResult best, const float* query27) {
   if (best.frame >= 0 && rewind_exclusion().contains(best.frame)) best = search_excluding_rewinds(query27);
-  if (db_->searchable[frame_]) {
+  if (keepable(frame_)) {
     const float current_cost = feature_cost(db_->feature(frame_), query27);
     if (!(best.cost < current_cost - config_.transition_cost_bias)) best = {frame_, current_cost};
   }
@@ -136,7 +145,7 @@ SearchResult Matcher::take_search_result(SearchResult best, const float* query27
 SearchResult Matcher::finish_search(const SearchResult& best) {
   if (best.frame < 0 || best.frame == frame_) return best;
   const FrameRange r = clip_range_of(*db_, frame_);
-  const bool adjacent = db_->searchable[frame_] && best.frame >= r.start && best.frame < r.stop &&
+  const bool adjacent = keepable(frame_) && best.frame >= r.start && best.frame < r.stop &&
                         std::abs(best.frame - frame_) <= kAdjacentFrames;
   if (!adjacent) transition_to(best.frame);
   return best;

@@ -22,6 +22,8 @@ class Matcher {
   // the frame playing: going back there replays what was just shown (a loop; the frozen glide was
   // a search returning the frame just played on every frame: the pose held, the root glided on).
   static constexpr int kRewindFrames = 60;
+  // A clip ends at rest when its last frame's root moves slower than these (m/s, rad/s about +Y).
+  static constexpr float kRestSpeed = 0.2f, kRestYawRate = 0.5f;
 
   Matcher(const Database& db, const SearchIndex& index, MatcherConfig config = {});
 
@@ -40,9 +42,16 @@ class Matcher {
   SearchResult search_excluding_rewinds(const float* query27) const;
   // The batched path: `best` is the best frame anywhere for `query27` (searched elsewhere). Decides
   // as search_and_transition does: a rewind is searched again without those frames; the frame
-  // playing is kept if it is searchable and `best` does not beat it by transition_cost_bias, or if
+  // playing is kept if it is keepable (below) and `best` does not beat it by transition_cost_bias, or if
   // `best` lies at most kAdjacentFrames from it in its clip; else it transitions. Returns the result.
   SearchResult take_search_result(SearchResult best, const float* query27);
+  // Whether a search may keep playing `frame` (and not transition): it is searchable, or it lies in
+  // the unsearchable last second of a clip that ends at rest, whose trajectory (clamped at the clip's
+  // last frame) is then what the take shows: the person stays where it ended. Real stop takes end
+  // soon after the person comes to rest (CMU: 0.2-0.4 s), so their rest lies in that second; a search
+  // there used to leave the clip, and the character never came to rest. A clip's last frame is never
+  // kept: the search forced there moves on (else the pose would hold).
+  bool keepable(int frame) const;
 
   // Advances by dt seconds (frames at the database rate). With full_pose the pose output updates.
   // With search_interval > 0 and a trajectory set via set_trajectory, searches automatically.
