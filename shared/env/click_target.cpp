@@ -65,7 +65,12 @@ void ClickTarget::update(const GoalTask& env) {
   const float d = env.goal_local().norm();
   const float speed = m.database().root_velocities[m.frame()].norm();
   if (!reached_ && d < rule_.arrival.radius) reached_ = stopping_ = true;
-  if (reached_) return;
+  if (reached_) {
+    // Real mocap has few standing frames and fewer small steps (CMU: a walk backwards or sideways),
+    // so homing on the exact point from inside the radius walks off again after coming to rest.
+    if (!standing_ && d < rule_.arrival.radius && speed < rule_.rest_speed) standing_ = true, stand_at_ = m.root_position();
+    return;
+  }
   if (!stopping_ && speed > rule_.brake_min_speed && d < 0.5f * rule_.brake_seconds * speed) stopping_ = true;
   else if (stopping_ && speed < rule_.rest_speed) stopping_ = false;  // stopped short: walk on
 }
@@ -78,7 +83,7 @@ void ClickTarget::observe(const GoalTask& env, float* obs) const {
 void ClickTarget::arrival_query(const GoalTask& env, float* action12) const {
   ArrivalRule r = rule_.arrival;
   r.reach = std::max(r.reach, std::min(env.goal_local().norm(), rule_.arrival_reach_max));
-  arrival_action(env.matcher(), env.goal(), r, action12);
+  arrival_action(env.matcher(), standing_ ? stand_at_ : env.goal(), r, action12);
 }
 
 }  // namespace mmrl

@@ -46,22 +46,27 @@ class ClickTarget {
   const ClickTargetRule& rule() const { return rule_; }
   void set_brake_seconds(float seconds);  // the controller changed (plane_click_rule)
 
-  void retarget() { reached_ = stopping_ = false; }  // a new target: the controller acts again
+  void retarget() { reached_ = stopping_ = standing_ = false; }  // a new target: the controller acts again
   // When a step ends (and when a target is set): reached once the env's goal is within the radius
   // (it stays reached until the next target); the stop starts then, or sooner when braking.
   void update(const GoalTask& env);
   bool reached() const { return reached_; }
   bool stopping() const { return stopping_; }  // the arrival query plays, not the controller's
+  // Reached and come to rest within the radius: the arrival query holds the character where it
+  // stands (no corrective steps towards the exact point once it stands idle) until the next target.
+  bool standing() const { return standing_; }
 
   // The env's observation with its goal ("goal" slice, times the layout's goal_obs_scale) presented.
   void observe(const GoalTask& env, float* obs) const;
-  // The arrival query (12 normalized trajectory numbers) for the env's goal: its positions reach as
-  // far as the goal when the stop started further than the rule's reach (a braking run).
+  // The arrival query (12 normalized trajectory numbers) for the env's goal (or, standing, the spot
+  // it stands on): its positions reach as far as the goal when the stop started further than the
+  // rule's reach (a braking run).
   void arrival_query(const GoalTask& env, float* action12) const;
 
  private:
   ClickTargetRule rule_;
-  bool reached_ = false, stopping_ = false;
+  bool reached_ = false, stopping_ = false, standing_ = false;
+  Vec3 stand_at_ = Vec3::Zero();  // world: where it came to rest
 };
 
 }  // namespace mmrl

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "env_fixture.h"
+#include "shared/env/action_codec.h"
 #include "shared/env/click_target.h"
 #include "shared/env/plane_env.h"
 
@@ -122,4 +123,44 @@ TEST_CASE("click target: the arrival query brings a walking character to rest at
   INFO("distance " << env.goal_local().norm() << " m, speed " << speed << " m/s");
   CHECK(env.goal_local().norm() < 1.0f);
   CHECK(speed < 0.2f);
+}
+
+TEST_CASE("click target: come to rest inside the radius, the arrival query holds it where it stands", "[env][click]") {
+  PlaneEnvConfig config;
+  PlaneEnv env(env_database(), env_index(), config);
+  auto speed = [&] { return env_database().root_velocities[env.matcher().frame()].norm(); };
+  auto query_reach = [&](const ClickTarget& t) {  // m: how far the query's first future point lies
+    float action[ActionLayout::kSize], raw[ActionLayout::kSize];
+    t.arrival_query(env, action);
+    decode_action(env_database(), action, raw);
+    return std::hypot(raw[0], raw[1]);
+  };
+  const ClickTargetRule rule = plane_click_rule(config);
+  // Walking (faster than rest_speed), the target 0.4 m to its side: reached, not standing.
+  for (uint64_t seed = 1;; ++seed) {
+    std::mt19937_64 rng(seed);
+    env.reset(rng);
+    if (speed() > 1.0f) break;
+  }
+  const Vec3 side = env.matcher().root_rotation() * Vec3(0.4f, 0.0f, 0.0f);
+  env.set_goal(env.matcher().root_position() + side);
+  ClickTarget walking(rule);
+  walking.update(env);
+  REQUIRE(walking.reached());
+  CHECK_FALSE(walking.standing());
+  CHECK(query_reach(walking) > 0.3f);  // homing on the target
+  // At rest, the target 0.4 m to its side: it stands where it is; a new target lets it go.
+  for (uint64_t seed = 1;; ++seed) {
+    std::mt19937_64 rng(seed);
+    env.reset(rng);
+    if (speed() < 0.05f) break;
+  }
+  env.set_goal(env.matcher().root_position() + env.matcher().root_rotation() * Vec3(0.4f, 0.0f, 0.0f));
+  ClickTarget resting(rule);
+  resting.update(env);
+  REQUIRE(resting.reached());
+  CHECK(resting.standing());
+  CHECK(query_reach(resting) < 0.01f);  // its own spot, not the target 0.4 m away
+  resting.retarget();
+  CHECK_FALSE(resting.standing());
 }
