@@ -10,6 +10,7 @@
 //   the controller's until the next target, on any controller that walks to targets. A policy
 //   running in starts that stop sooner (`brake_seconds`): the data's stops from a run cover about a
 //   metre, more than the radius. A stop that ends short of the radius hands back to the controller.
+//   Once at rest inside the radius, the character stands where it is (standing()) until the next target.
 #include "shared/env/arrival.h"
 #include "shared/env/goal_task.h"
 #include "shared/env/plane_env.h"
