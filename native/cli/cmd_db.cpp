@@ -1,6 +1,7 @@
 // `mmrl db build`: make a database file from the synthesizer or BVH files.
 // `mmrl db info`: print its size, feature ranges, contacts, the foot-skating figure, figures per source
 // and, per clip, what the importer repaired and what still looks wrong.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "shared/db/database_check.h"
 #include "shared/db/database_sources.h"
 #include "shared/db/database_stats.h"
+#include "shared/db/rest.h"
 #include "shared/db/source_stats.h"
 #include "shared/io/atomic_file.h"
 
@@ -54,6 +56,12 @@ void print_summary(const mmrl::Database& db) {
   std::printf("contacts    left %.1f%%, right %.1f%% of frames\n", 100 * s.contact_ratio[0], 100 * s.contact_ratio[1]);
   std::printf("foot skate  mean foot speed during contact: %.3f cm/frame, %.4f m/s (%d foot-frames)\n",
               s.contact_foot_cm_per_frame, s.contact_foot_speed, s.contact_samples);
+  const mmrl::RestStats rest = mmrl::compute_rest_stats(db);
+  std::printf("at rest     %d frames below %.1f m/s (%.1f%%), %d searchable; longest stretch %.2f s (%s)\n", rest.frames,
+              mmrl::kRestSpeed, 100.0 * rest.frames / std::max(1, s.frames), rest.searchable, rest.longest / db.fps,
+              rest.longest_clip.empty() ? "-" : rest.longest_clip.c_str());
+  std::printf("            %d clips end at rest, %.2f-%.2f s after coming to rest\n", rest.clips_ending, rest.end_rest_min,
+              rest.end_rest_max);
   std::printf("features (raw, per block over all frames):\n");
   std::printf("  %-22s %10s %10s %10s %10s\n", "block", "min", "max", "mean", "weight");
   for (size_t b = 0; b < s.blocks.size(); ++b)

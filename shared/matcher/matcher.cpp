@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shared/anim/kinematics.h"
+#include "shared/db/rest.h"
 #include "shared/matcher/clip_range.h"
 #include "shared/matcher/spring.h"
 
@@ -37,11 +38,8 @@ FramePair difference_frames(const Database& db, int f) {
 
 bool Matcher::keepable(int f) const {
   if (db_->searchable[f]) return true;
-  const FrameRange r = clip_range_of(*db_, f);
-  const int last = r.stop - 1;
-  if (f >= last) return false;
-  const Vec3& v = db_->root_velocities[last];
-  return std::hypot(v.x(), v.z()) < kRestSpeed && std::abs(db_->root_angular_velocities[last].y()) < kRestYawRate;
+  if (db_->range_starts.empty()) return false;  // no clips: no take to end at rest
+  return f + 1 < clip_range_of(*db_, f).stop && clip_ends_at_rest(*db_, db_->clip_of(f));
 }
 
 Matcher::Matcher(const Database& db, const SearchIndex& index, MatcherConfig config)

@@ -22,8 +22,6 @@ class Matcher {
   // the frame playing: going back there replays what was just shown (a loop; the frozen glide was
   // a search returning the frame just played on every frame: the pose held, the root glided on).
   static constexpr int kRewindFrames = 60;
-  // A clip ends at rest when its last frame's root moves slower than these (m/s, rad/s about +Y).
-  static constexpr float kRestSpeed = 0.2f, kRestYawRate = 0.5f;
 
   Matcher(const Database& db, const SearchIndex& index, MatcherConfig config = {});
 
@@ -46,11 +44,12 @@ class Matcher {
   // `best` lies at most kAdjacentFrames from it in its clip; else it transitions. Returns the result.
   SearchResult take_search_result(SearchResult best, const float* query27);
   // Whether a search may keep playing `frame` (and not transition): it is searchable, or it lies in
-  // the unsearchable last second of a clip that ends at rest, whose trajectory (clamped at the clip's
-  // last frame) is then what the take shows: the person stays where it ended. Real stop takes end
-  // soon after the person comes to rest (CMU: 0.2-0.4 s), so their rest lies in that second; a search
-  // there used to leave the clip, and the character never came to rest. A clip's last frame is never
-  // kept: the search forced there moves on (else the pose would hold).
+  // the unsearchable last second of a clip that ends at rest (clip_ends_at_rest, shared/db/rest.h),
+  // whose trajectory (clamped at the clip's last frame) is then what the take shows: the person
+  // stays where it ended. Real stop takes end soon after the person comes to rest (CMU: 0.2-0.4 s),
+  // so their rest lies in that second; a search there used to leave the clip, and the character
+  // never came to rest. A clip's last frame is never kept: the search forced there moves on (else
+  // the pose would hold).
   bool keepable(int frame) const;
 
   // Advances by dt seconds (frames at the database rate). With full_pose the pose output updates.

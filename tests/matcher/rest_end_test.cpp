@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shared/db/database_sources.h"
+#include "shared/db/rest.h"
 #include "shared/matcher/matcher.h"
 #include "test_paths.h"
 
@@ -65,7 +66,7 @@ TEST_CASE("a real stop take that ends at rest plays into its rest under a stand-
   while (!db.searchable[last_searchable]) --last_searchable;
   auto ground_speed = [&](int f) { return std::hypot(db.root_velocities[f].x(), db.root_velocities[f].z()); };
   REQUIRE(ground_speed(last_searchable) > 0.5f);  // still walking where the searchable part ends
-  REQUIRE(ground_speed(last) < Matcher::kRestSpeed);
+  REQUIRE(ground_speed(last) < kRestSpeed);
   // The stand-still query: the last frame's trajectory (the future clamped there: no motion, facing on).
   const float* stand = db.feature(last) + feature::kTrajectoryBegin;
 
@@ -74,7 +75,7 @@ TEST_CASE("a real stop take that ends at rest plays into its rest under a stand-
                                          << "; clip 16_33 is [" << db.range_starts[clip] << ", " << stop << ")");
   // Before: the first search in the tail left it for the mirrored take's deceleration (frames 455,
   // 461 at 1 and 1.5 s), again and again, and the rest was never played.
-  CHECK(longest_rest(s, Matcher::kRestSpeed, db.fps) >= 0.35f);
+  CHECK(longest_rest(s, kRestSpeed, db.fps) >= 0.35f);
   CHECK(std::find(s.frames.begin(), s.frames.end(), last) != s.frames.end());  // played to its end
   int held = 0;
   for (size_t i = 1; i < s.frames.size(); ++i) held += s.frames[i] == s.frames[i - 1];
