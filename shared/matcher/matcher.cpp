@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shared/anim/kinematics.h"
+#include "shared/db/rest.h"
 #include "shared/matcher/clip_range.h"
 #include "shared/matcher/spring.h"
 
@@ -34,6 +35,12 @@ FramePair difference_frames(const Database& db, int f) {
 }
 
 }  // namespace
+
+bool Matcher::keepable(int f) const {
+  if (db_->searchable[f]) return true;
+  if (db_->range_starts.empty()) return false;  // no clips: no take to end at rest
+  return f + 1 < clip_range_of(*db_, f).stop && clip_ends_at_rest(*db_, db_->clip_of(f));
+}
 
 Matcher::Matcher(const Database& db, const SearchIndex& index, MatcherConfig config)
     : db_(&db), index_(&index), config_(config) {
@@ -109,10 +116,10 @@ SearchResult Matcher::search_with(const float* trajectory12) {
   float q[feature::kDims];
   build_query(trajectory12, q);
   auto t0 = std::chrono::steady_clock::now();
-  // The frame playing is the candidate to beat (by the bias); it can only be kept if searchable.
+  // The frame playing is the candidate to beat (by the bias), if it may be kept (keepable).
   SearchResult current;
   float current_cost = std::numeric_limits<float>::infinity();
-  if (db_->searchable[frame_]) {
+  if (keepable(frame_)) {
     current_cost = feature_cost(db_->feature(frame_), q);
     current = {frame_, current_cost - config_.transition_cost_bias};
   }
@@ -126,7 +133,7 @@ SearchResult Matcher::search_with(const float* trajectory12) {
 
 SearchResult Matcher::take_search_result(SearchResult best, const float* query27) {
   if (best.frame >= 0 && rewind_exclusion().contains(best.frame)) best = search_excluding_rewinds(query27);
-  if (db_->searchable[frame_]) {
+  if (keepable(frame_)) {
     const float current_cost = feature_cost(db_->feature(frame_), query27);
     if (!(best.cost < current_cost - config_.transition_cost_bias)) best = {frame_, current_cost};
   }
@@ -136,7 +143,7 @@ SearchResult Matcher::take_search_result(SearchResult best, const float* query27
 SearchResult Matcher::finish_search(const SearchResult& best) {
   if (best.frame < 0 || best.frame == frame_) return best;
   const FrameRange r = clip_range_of(*db_, frame_);
-  const bool adjacent = db_->searchable[frame_] && best.frame >= r.start && best.frame < r.stop &&
+  const bool adjacent = keepable(frame_) && best.frame >= r.start && best.frame < r.stop &&
                         std::abs(best.frame - frame_) <= kAdjacentFrames;
   if (!adjacent) transition_to(best.frame);
   return best;
