@@ -9,6 +9,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(mmrl_fuzz_onnx STATIC
   ${PROJECT_SOURCE_DIR}/native/onnx/onnx_policy.cpp
   ${PROJECT_SOURCE_DIR}/native/onnx/onnx_export.cpp
+  ${PROJECT_SOURCE_DIR}/native/onnx/graph_ops.cpp
   ${PROJECT_SOURCE_DIR}/native/onnx/weights_checksum.cpp)
 target_include_directories(mmrl_fuzz_onnx PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mmrl_fuzz_onnx PUBLIC mmrl_core onnx onnx_proto)
