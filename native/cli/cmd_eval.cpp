@@ -186,10 +186,7 @@ void run_eval(const EvalArgs& a) {
     qo.click = click;
     // The obstacle task's episodes as the eval batch plays them (scene, sensor, level 10); on success the
     // arrival query plays, as the page's obstacle mode does (no braking, no goal presentation).
-    ObstacleEnvConfig scene;
-    scene.field = options.field;
-    scene.sensor.lookahead = options.sensor_lookahead;
-    scene.hit_reward = options.hit_reward;
+    const ObstacleEnvConfig scene = tasks::obstacle_env_config(options);
     if (env == "obstacles") {
       qo.click = ClickTargetRule{};
       qo.click.arrival.radius = scene.success_radius;

@@ -113,14 +113,18 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
   return make_task_batch(env_name, db, index, n, TaskOptions{});
 }
 
+ObstacleEnvConfig obstacle_env_config(const TaskOptions& options) {
+  ObstacleEnvConfig config;
+  config.hit_reward = options.hit_reward;
+  config.field = options.field;
+  config.sensor.lookahead = options.sensor_lookahead;
+  return config;
+}
+
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options) {
   if (env_name == "obstacles") {
-    ObstacleEnvConfig config;
-    config.hit_reward = options.hit_reward;
-    config.field = options.field;
-    config.sensor.lookahead = options.sensor_lookahead;
-    return std::make_unique<CurriculumBatch>(db, index, n, config, options.curriculum);
+    return std::make_unique<CurriculumBatch>(db, index, n, obstacle_env_config(options), options.curriculum);
   }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);
 }

@@ -5,6 +5,7 @@
 #include "native/tasks/batch_env.h"
 #include <vector>
 
+#include "shared/env/obstacle_env.h"
 #include "shared/env/obstacle_field.h"
 #include "shared/env/sensor.h"
 #include "shared/search/search.h"
@@ -28,6 +29,8 @@ struct TaskOptions {
   ObstacleFieldConfig field;  // the discs: count, arena, sizes, speed
   std::vector<float> sensor_lookahead = SensorConfig{}.lookahead;  // seconds of the predicted planes
 };
+// The obstacle env's config for these options (reward, scene, sensor; the level is the env's default, 10).
+ObstacleEnvConfig obstacle_env_config(const TaskOptions& options);
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n, const TaskOptions& options);
 // The batch of fixed evaluation episodes: options' reward and scene, no curriculum, at the hardest level.

@@ -52,8 +52,7 @@ TEST_CASE("obstacle quality episodes are the eval batch's episodes at level 10",
   auto batch = tasks::make_eval_batch("obstacles", db, index, episodes, options);
   const eval::EvalResult plain = eval::evaluate(*batch, eval::baseline_controller(), seed, batch->step_seconds());
 
-  ObstacleEnvConfig scene;
-  scene.field = options.field;
+  const ObstacleEnvConfig scene = tasks::obstacle_env_config(options);
   eval::QualityEvalOptions o;
   o.episodes = episodes;
   o.seed = seed;
