@@ -29,20 +29,27 @@ std::vector<int64_t> initializer_dims(const ::onnx::TensorProto& t, const std::s
   return dims;
 }
 
+// The `count` elements of an initializer, from its raw bytes or its typed field (float_data / int64_data).
+template <class T, class Field>
+std::vector<T> initializer_values(const ::onnx::TensorProto& t, size_t count, const Field& typed, const std::string& what) {
+  std::vector<T> out;
+  if (t.has_raw_data()) {
+    if (t.raw_data().size() != count * sizeof(T))
+      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong byte size");
+    out.resize(count);
+    std::memcpy(out.data(), t.raw_data().data(), count * sizeof(T));
+  } else {
+    if (static_cast<size_t>(typed.size()) != count)
+      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong element count");
+    out.assign(typed.begin(), typed.end());
+  }
+  return out;
+}
+
 Tensor read_initializer(const ::onnx::TensorProto& t, const std::string& what) {
   Tensor out;
   out.dims = initializer_dims(t, what);
-  const size_t count = static_cast<size_t>(Tensor::count(out.dims));
-  if (t.has_raw_data()) {
-    if (t.raw_data().size() != count * sizeof(float))
-      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong byte size");
-    out.data.resize(count);
-    std::memcpy(out.data.data(), t.raw_data().data(), count * sizeof(float));
-  } else {
-    if (static_cast<size_t>(t.float_data_size()) != count)
-      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong element count");
-    out.data.assign(t.float_data().begin(), t.float_data().end());
-  }
+  out.data = initializer_values<float>(t, static_cast<size_t>(Tensor::count(out.dims)), t.float_data(), what);
   for (float v : out.data)
     if (!std::isfinite(v)) throw std::runtime_error(what + ": initializer '" + t.name() + "' holds NaN/inf");
   return out;
@@ -51,19 +58,7 @@ Tensor read_initializer(const ::onnx::TensorProto& t, const std::string& what) {
 std::vector<int64_t> read_int_initializer(const ::onnx::TensorProto& t, const std::string& what) {
   const std::vector<int64_t> dims = initializer_dims(t, what);
   if (dims.size() > 1) throw std::runtime_error(what + ": int64 initializer '" + t.name() + "' is not 1-D");
-  const size_t count = static_cast<size_t>(Tensor::count(dims));
-  std::vector<int64_t> out;
-  if (t.has_raw_data()) {
-    if (t.raw_data().size() != count * sizeof(int64_t))
-      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong byte size");
-    out.resize(count);
-    std::memcpy(out.data(), t.raw_data().data(), count * sizeof(int64_t));
-  } else {
-    if (static_cast<size_t>(t.int64_data_size()) != count)
-      throw std::runtime_error(what + ": initializer '" + t.name() + "' has the wrong element count");
-    out.assign(t.int64_data().begin(), t.int64_data().end());
-  }
-  return out;
+  return initializer_values<int64_t>(t, static_cast<size_t>(Tensor::count(dims)), t.int64_data(), what);
 }
 
 // A Conv attribute the evaluator's conv2d does not do (padding, strides, dilations, groups) is refused.

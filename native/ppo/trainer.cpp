@@ -610,13 +610,16 @@ onnx_policy::PolicyWeights Trainer::policy_weights() const {
   w.obs_clip = m.norm.clip;
   w.activation = m.cfg.activation;
   torch::NoGradGuard no_grad;
-  auto dense = [](const torch::nn::Linear& layer) {
+  auto floats = [](const torch::Tensor& t) {
+    const torch::Tensor c = t.contiguous();
+    return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  };
+  auto dense = [&](const torch::nn::Linear& layer) {
     onnx_policy::DenseLayer dl;
-    const torch::Tensor weight = layer->weight.contiguous(), bias = layer->bias.contiguous();
-    dl.out = static_cast<int>(weight.size(0));
-    dl.in = static_cast<int>(weight.size(1));
-    dl.weight.assign(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel());
-    dl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
+    dl.out = static_cast<int>(layer->weight.size(0));
+    dl.in = static_cast<int>(layer->weight.size(1));
+    dl.weight = floats(layer->weight);
+    dl.bias = floats(layer->bias);
     return dl;
   };
   if (m.agent->actor_grid) {
@@ -626,12 +629,11 @@ onnx_policy::PolicyWeights Trainer::policy_weights() const {
     w.grid.cells = encoder.grid.cells;
     for (const torch::nn::Conv2d& conv : {encoder.conv1, encoder.conv2}) {
       onnx_policy::ConvLayer cl;
-      const torch::Tensor weight = conv->weight.contiguous(), bias = conv->bias.contiguous();
-      cl.out = static_cast<int>(weight.size(0));
-      cl.in = static_cast<int>(weight.size(1));
-      cl.kernel = static_cast<int>(weight.size(2));
-      cl.weight.assign(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel());
-      cl.bias.assign(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel());
+      cl.out = static_cast<int>(conv->weight.size(0));
+      cl.in = static_cast<int>(conv->weight.size(1));
+      cl.kernel = static_cast<int>(conv->weight.size(2));
+      cl.weight = floats(conv->weight);
+      cl.bias = floats(conv->bias);
       w.grid.convs.push_back(std::move(cl));
     }
   }
