@@ -94,14 +94,23 @@ TEST_CASE("db build refuses BVH files no task can use, and broken ones without c
   CHECK_FALSE(fs::exists(dir + "/y.mmrldb"));
 }
 
-TEST_CASE("an obstacle policy names the scene it trained in and plays in another when asked", "[cli][obstacles]") {
-  const std::string dir = test::scratch("scene_policy");
+namespace {
+
+// A few PPO iterations on the obstacle task, teacher off, with one config override; returns the run directory.
+std::string tiny_obstacle_run(const std::string& name, const std::string& set) {
+  const std::string dir = test::scratch(name);
   const test::RunResult t = test::run_cli({"train", "--env", "obstacles", "--steps", "256", "--threads", "1", "--quiet",
                                            "--set", "num_envs=8", "--set", "rollout_steps=16", "--set", "teacher=",
-                                           "--set", "eval_episodes=4", "--set", "obstacle_count=30", "--db", small_db(),
-                                           "--out", dir});
+                                           "--set", "eval_episodes=4", "--set", set, "--db", small_db(), "--out", dir});
   INFO(t.output);
   REQUIRE(t.exit_code == 0);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("an obstacle policy names the scene it trained in and plays in another when asked", "[cli][obstacles]") {
+  const std::string dir = tiny_obstacle_run("scene_policy", "obstacle_count=30");
   const std::string policy = dir + "/policy.onnx";
   // In its own scene: no notice.
   const test::RunResult own = test::run_cli({"eval", "--policy", policy, "--episodes", "4", "--obstacle-count", "30",
@@ -132,13 +141,7 @@ TEST_CASE("an obstacle policy names the scene it trained in and plays in another
 }
 
 TEST_CASE("an obstacle policy with the paper's sensor (sensor_lookahead []) is evaluated with it", "[cli][obstacles]") {
-  const std::string dir = test::scratch("paper_sensor");
-  const test::RunResult t = test::run_cli({"train", "--env", "obstacles", "--steps", "256", "--threads", "1", "--quiet",
-                                           "--set", "num_envs=8", "--set", "rollout_steps=16", "--set", "teacher=",
-                                           "--set", "eval_episodes=4", "--set", "sensor_lookahead=[]", "--db", small_db(),
-                                           "--out", dir});
-  INFO(t.output);
-  REQUIRE(t.exit_code == 0);
+  const std::string dir = tiny_obstacle_run("paper_sensor", "sensor_lookahead=[]");
   for (const std::string& what : {std::string("--policy"), std::string("--checkpoint")}) {
     const std::string file = dir + (what == "--policy" ? "/policy.onnx" : "/checkpoint.pt");
     const test::RunResult r = test::run_cli({"eval", what, file, "--episodes", "4", "--db", small_db()});

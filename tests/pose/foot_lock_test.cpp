@@ -11,6 +11,17 @@
 using namespace mmrl;
 using mmrl::test::pose_db;
 
+namespace {
+
+// The first frame with both feet planted, -1 if none.
+int both_feet_down(const Database& db) {
+  for (int k = 0; k < db.frames; ++k)
+    if (db.contacts[k][0] && db.contacts[k][1]) return k;
+  return -1;
+}
+
+}  // namespace
+
 TEST_CASE("foot lock: planted feet stay put, skate drops, the legs keep their lengths", "[pose][footlock]") {
   const Database& db = pose_db();
   DisplayPose shown(db);
@@ -114,9 +125,7 @@ TEST_CASE("foot lock: a toe held behind the leg's reach stays on its lock, the h
   const Database& db = pose_db();
   const int J = db.joints(), toe = db.roles.left_toe;
   REQUIRE(toe >= 0);
-  int f = -1;
-  for (int k = 0; k < db.frames && f < 0; ++k)
-    if (db.contacts[k][0] && db.contacts[k][1]) f = k;  // both feet down: the foot is under the body
+  const int f = both_feet_down(db);  // the foot is under the body
   REQUIRE(f >= 0);
   std::vector<Vec3> P0(J), P(J);
   std::vector<Quat> R0(J), R(J);
@@ -154,9 +163,7 @@ TEST_CASE("foot lock: a toe held behind the leg's reach stays on its lock, the h
 TEST_CASE("foot lock: toe_pivot_max bounds the turn, a lock out of reach even then lets the toe go", "[pose][footlock]") {
   const Database& db = pose_db();
   const int J = db.joints(), toe = db.roles.left_toe;
-  int f = -1;
-  for (int k = 0; k < db.frames && f < 0; ++k)
-    if (db.contacts[k][0] && db.contacts[k][1]) f = k;
+  const int f = both_feet_down(db);  // the foot is under the body
   REQUIRE(f >= 0);
   std::vector<Vec3> P0(J), P(J);
   std::vector<Quat> R0(J), R(J);
