@@ -33,6 +33,7 @@ void for_each_field(Config& c, F&& f) {
   f("obstacle_max_speed", c.obstacle_max_speed); f("sensor_lookahead", c.sensor_lookahead);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
+  f("transition_penalty", c.transition_penalty); f("arrival_speed_penalty", c.arrival_speed_penalty);
 }
 
 // Whether the JSON number fits integer type T (nlohmann would wrap or clamp it, UB for floats).
@@ -179,6 +180,9 @@ void validate(const PpoConfig& c) {
   need(c.bc_coef >= 0 && std::isfinite(c.bc_coef), "bc_coef must be >= 0");
   need(c.bc_steps >= 0, "bc_steps must be >= 0");
   need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
+  need(std::isfinite(c.transition_penalty) && c.transition_penalty >= 0 && c.transition_penalty <= 100 &&
+           std::isfinite(c.arrival_speed_penalty) && c.arrival_speed_penalty >= 0 && c.arrival_speed_penalty <= 100,
+       "transition_penalty and arrival_speed_penalty must be in 0..100");
   need(c.obstacle_count <= 10000 && c.obstacle_arena <= 1000 && c.obstacle_max_speed <= 100,
        "obstacle_count must be at most 10000, obstacle_arena at most 1000 m, obstacle_max_speed at most 100 m/s");
   try {
@@ -203,6 +207,8 @@ tasks::TaskOptions task_options(const PpoConfig& c) {
   o.field.arena = c.obstacle_arena;
   o.field.max_speed = c.obstacle_max_speed;
   o.sensor_lookahead = c.sensor_lookahead;
+  o.transition_penalty = c.transition_penalty;
+  o.arrival_speed_penalty = c.arrival_speed_penalty;
   return o;
 }
 

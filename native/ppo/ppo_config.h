@@ -64,6 +64,9 @@ struct PpoConfig {
   // Seconds ahead of the sensor's predicted planes (SensorConfig::lookahead); [] = the paper's sensor of the
   // discs now only (98 observed values). A policy's observation layout names them.
   std::vector<float> sensor_lookahead = {0.5f, 1.0f, 1.5f};
+  // Plane task reward terms (PlaneEnvConfig; 0 = the paper's reward).
+  float transition_penalty = 0.0f;
+  float arrival_speed_penalty = 0.0f;
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading

@@ -126,6 +126,14 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
   if (env_name == "obstacles") {
     return std::make_unique<CurriculumBatch>(db, index, n, obstacle_env_config(options), options.curriculum);
   }
+  if (env_name == "plane") {
+    const Database* d = &db;
+    const SearchIndex* ix = &index;
+    PlaneEnvConfig config;
+    config.transition_penalty = options.transition_penalty;
+    config.arrival_speed_penalty = options.arrival_speed_penalty;
+    return make_vec_batch([d, ix, config] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix, config)); }, index, n);
+  }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);
 }
 

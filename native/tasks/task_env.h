@@ -7,6 +7,7 @@
 
 #include "shared/env/obstacle_env.h"
 #include "shared/env/obstacle_field.h"
+#include "shared/env/plane_env.h"
 #include "shared/env/sensor.h"
 #include "shared/search/search.h"
 
@@ -28,6 +29,9 @@ struct TaskOptions {
   bool curriculum = true;
   ObstacleFieldConfig field;  // the discs: count, arena, sizes, speed
   std::vector<float> sensor_lookahead = SensorConfig{}.lookahead;  // seconds of the predicted planes
+  // The plane task's reward terms (PlaneEnvConfig; 0 = the paper's reward).
+  float transition_penalty = 0.0f;
+  float arrival_speed_penalty = 0.0f;
 };
 // The obstacle env's config for these options (reward, scene, sensor; the level is the env's default, 10).
 ObstacleEnvConfig obstacle_env_config(const TaskOptions& options);

@@ -21,6 +21,9 @@ const PlaneEnvConfig& checked(const PlaneEnvConfig& c) {
   if (!std::isfinite(c.success_bonus)) fail("success_bonus must be finite");
   if (c.max_steps <= 0) fail("max_steps must be > 0");
   if (!(c.goal_obs_scale > 0.0f) || !std::isfinite(c.goal_obs_scale)) fail("goal_obs_scale must be > 0");
+  if (!(c.transition_penalty >= 0.0f) || !std::isfinite(c.transition_penalty)) fail("transition_penalty must be >= 0");
+  if (!(c.arrival_speed_penalty >= 0.0f) || !std::isfinite(c.arrival_speed_penalty))
+    fail("arrival_speed_penalty must be >= 0");
   return c;
 }
 
@@ -48,12 +51,28 @@ PlaneEnv::PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig 
 
 void PlaneEnv::reset(std::mt19937_64& g) { start_episode(g, config_.goal_area, config_.goal_min_distance); }
 
+void PlaneEnv::start_step(const SearchResult& result, StepInfo& info) {
+  penalty_ = 0.0f;
+  GoalTask::start_step(result, info);
+  if (info.action_invalid) return;
+  // query_ holds c of the frame that played before the step; the frame now playing is the searched one
+  // (or the same clip going on, whose c is that frame's next: a gap of about nothing).
+  const float* c = matcher_.current_feature() + feature::kCharacterBegin;
+  float gap = 0.0f;
+  for (int i = 0; i < feature::kCharacterDims; ++i)
+    gap += (c[i] - query_[feature::kCharacterBegin + i]) * (c[i] - query_[feature::kCharacterBegin + i]);
+  penalty_ = config_.transition_penalty * gap / feature::kCharacterDims;
+}
+
 void PlaneEnv::observe(float* obs) const { observe_character_and_goal(obs, config_.goal_obs_scale); }
 
 bool PlaneEnv::play_frame(StepInfo& info) {
   matcher_.advance(frames_.next());
   if (!frames_.done()) return false;
   finish_step(config_.success_radius, config_.success_bonus, config_.max_steps, info);
+  if (!info.action_invalid) info.reward -= penalty_;
+  if (info.success && config_.arrival_speed_penalty > 0.0f)
+    info.reward -= config_.arrival_speed_penalty * db_->root_velocities[matcher_.frame()].squaredNorm();
   return true;
 }
 

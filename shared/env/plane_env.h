@@ -22,6 +22,9 @@ struct PlaneEnvConfig {
   float success_bonus = 50.0f;  // > 1/(1-gamma): reaching must beat hovering near the goal collecting exp(-|g|)
   int max_steps = 200;             // timeout at t >= max_steps
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
+  // Reward terms on how the step plays (0: off, the paper's reward):
+  float transition_penalty = 0.0f;     // x mean squared jump of c (15 normalized dims) at the step's transition
+  float arrival_speed_penalty = 0.0f;  // x root speed^2 (m/s) at success
   MatcherConfig matcher = plane_env_default_matcher();
 };
 
@@ -36,12 +39,14 @@ class PlaneEnv : public GoalTask {
   PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig config = {});
   void reset(std::mt19937_64& rng) override;
   void observe(float* obs) const override;
+  void start_step(const SearchResult& result, StepInfo& info) override;
   bool play_frame(StepInfo& info) override;
   std::string name() const override { return "plane"; }
   const PlaneEnvConfig& config() const { return config_; }
 
  private:
   PlaneEnvConfig config_;
+  float penalty_ = 0.0f;  // the step's transition term, taken off its reward when it finishes
 };
 
 }  // namespace mmrl

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "env_fixture.h"
 #include "shared/db/features.h"
+#include "shared/env/matching_step.h"
 #include "shared/env/plane_env.h"
 
 using namespace mmrl;
@@ -128,6 +130,70 @@ TEST_CASE("success: inside success_radius ends the episode with the bonus", "[en
   CHECK_FALSE(outside.success);
   CHECK_FALSE(outside.done);
   CHECK(outside.reward == Approx(std::exp(-d_out)).epsilon(1e-5));
+}
+
+TEST_CASE("transition term: the reward loses the jump of c at the step's transition, not the frames", "[env][plane]") {
+  PlaneEnvConfig plain, terms;
+  plain.success_radius = terms.success_radius = 0.0f;
+  terms.transition_penalty = 0.5f;
+  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), terms);
+  std::mt19937_64 ra(5), rb(5);
+  a.reset(ra);
+  b.reset(rb);
+  int jumps = 0;
+  for (int i = 0; i < 8; ++i) {
+    auto act = current_trajectory(a);
+    for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.8f * std::sin(1.7f * i + k);  // off the data: transitions
+    const std::vector<float> before(b.matcher().current_feature(),
+                                    b.matcher().current_feature() + feature::kCharacterDims);
+    // b's step split as Env::step does, to see the frame it starts on.
+    float query[feature::kDims];
+    StepInfo ib;
+    REQUIRE(b.begin_step(act.data(), query, ib));
+    b.start_step(b.search_index()->search(query), ib);
+    const float* c = b.matcher().current_feature();
+    double gap = 0.0;
+    for (int k = 0; k < feature::kCharacterDims; ++k) gap += (c[k] - before[k]) * (c[k] - before[k]);
+    jumps += gap > 1e-3;
+    while (!b.play_frame(ib)) {}
+    const StepInfo ia = a.step(act.data());  // the same frames: the term changes the reward only
+    REQUIRE(a.matcher().frame() == b.matcher().frame());
+    CHECK(ib.reward == Approx(ia.reward - 0.5 * gap / feature::kCharacterDims).margin(1e-5));
+  }
+  CHECK(jumps >= 2);
+  PlaneEnvConfig bad;
+  bad.transition_penalty = -1.0f;
+  CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("transition_penalty"));
+}
+
+TEST_CASE("arrival term: success costs the square of the root speed it arrives at", "[env][plane]") {
+  auto run = [](uint64_t seed, float radius, float penalty) {
+    PlaneEnvConfig config;
+    config.success_radius = radius;
+    config.success_bonus = 10.0f;
+    config.arrival_speed_penalty = penalty;
+    PlaneEnv env(env_database(), env_index(), config);
+    std::mt19937_64 rng(seed);
+    env.reset(rng);
+    auto a = current_trajectory(env);
+    StepInfo info = env.step(a.data());
+    const float speed = env_database().root_velocities[env.matcher().frame()].norm();
+    return std::make_tuple(info, env.goal_local().norm(), speed);
+  };
+  uint64_t seed = 21;  // the first start that moves (the database also holds standing frames)
+  while (std::get<2>(run(seed, 0.0f, 2.0f)) < 0.5f) ++seed;
+  auto [probe, d, v] = run(seed, 0.0f, 2.0f);
+  REQUIRE_FALSE(probe.done);
+  CHECK(probe.reward == Approx(std::exp(-d)).epsilon(1e-5));  // no success, no term
+  auto [inside, d_in, v_in] = run(seed, d + 0.01f, 2.0f);
+  REQUIRE(inside.success);
+  CHECK(v_in == v);
+  CHECK(inside.reward == Approx(std::exp(-d_in) + 10.0f - 2.0f * v_in * v_in).epsilon(1e-5));
+  auto [plain, d_plain, v_plain] = run(seed, d + 0.01f, 0.0f);
+  CHECK(plain.reward == Approx(std::exp(-d_plain) + 10.0f).epsilon(1e-5));
+  PlaneEnvConfig bad;
+  bad.arrival_speed_penalty = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("arrival_speed_penalty"));
 }
 
 TEST_CASE("timeout at t >= max_steps (200)", "[env][plane]") {
