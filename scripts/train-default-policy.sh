@@ -14,9 +14,9 @@ mkdir -p web/public/policies
 case "$set_name/$env" in
   default/plane)
     # The paper's reward less the jump of the character feature at each transition (transition_penalty:
-    # what makes feet slide and the root jerk; docs/POLICIES.md, "Plane").
-    mmrl train --env plane --steps 1000000 --threads 1 --seed 1 --set transition_penalty=3.5 --db "$db" \
-      --out runs/plane-default
+    # what makes feet slide and the root jerk) and turns faster than 1.5 rad/s (docs/POLICIES.md, "plane").
+    mmrl train --env plane --steps 1000000 --threads 1 --seed 1 --set transition_penalty=3.5 \
+      --set yaw_rate_penalty=1 --set yaw_rate_limit=1.5 --db "$db" --out runs/plane-default
     cp runs/plane-default/policy.onnx web/public/policies/plane.onnx ;;
   default/obstacles)
     # The planner-taught recipe (configs/obstacles.json: 2 threads), 3 M steps, the sensor read by two
@@ -25,11 +25,11 @@ case "$set_name/$env" in
       --out runs/obstacles-default
     cp runs/obstacles-default/policy.onnx web/public/policies/obstacles.onnx ;;
   cmu/plane)
-    # The transition term, lighter, and a cost on the speed it arrives at (the CMU stops need room to come
-    # to rest; docs/POLICIES.md, "CMU").
+    # The transition term, lighter, a cost on the speed it arrives at (the CMU stops need room to come to
+    # rest) and on turns faster than 1.2 rad/s (this data turns slower; docs/POLICIES.md, "plane on the CMU set").
     id=$(mmrl db info "$db" | awk '/^id /{print $2}')
     mmrl train --env plane --steps 1000000 --threads 1 --seed 1 --set transition_penalty=1 \
-      --set arrival_speed_penalty=1 --db "$db" --out runs/plane-cmu
+      --set arrival_speed_penalty=1 --set yaw_rate_penalty=2 --set yaw_rate_limit=1.2 --db "$db" --out runs/plane-cmu
     cp runs/plane-cmu/policy.onnx "web/public/policies/plane-$id.onnx" ;;
   cmu/obstacles)
     # The planner-taught recipe (step 1 of the synthesized set's) cut to 1 M steps, the cloning term fading

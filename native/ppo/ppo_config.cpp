@@ -34,6 +34,7 @@ void for_each_field(Config& c, F&& f) {
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
   f("transition_penalty", c.transition_penalty); f("arrival_speed_penalty", c.arrival_speed_penalty);
+  f("yaw_rate_penalty", c.yaw_rate_penalty); f("yaw_rate_limit", c.yaw_rate_limit);
 }
 
 // Whether the JSON number fits integer type T (nlohmann would wrap or clamp it, UB for floats).
@@ -183,6 +184,9 @@ void validate(const PpoConfig& c) {
   need(std::isfinite(c.transition_penalty) && c.transition_penalty >= 0 && c.transition_penalty <= 100 &&
            std::isfinite(c.arrival_speed_penalty) && c.arrival_speed_penalty >= 0 && c.arrival_speed_penalty <= 100,
        "transition_penalty and arrival_speed_penalty must be in 0..100");
+  need(std::isfinite(c.yaw_rate_penalty) && c.yaw_rate_penalty >= 0 && c.yaw_rate_penalty <= 100 &&
+           std::isfinite(c.yaw_rate_limit) && c.yaw_rate_limit >= 0 && c.yaw_rate_limit <= 100,
+       "yaw_rate_penalty and yaw_rate_limit must be in 0..100");
   need(c.obstacle_count <= 10000 && c.obstacle_arena <= 1000 && c.obstacle_max_speed <= 100,
        "obstacle_count must be at most 10000, obstacle_arena at most 1000 m, obstacle_max_speed at most 100 m/s");
   try {
@@ -209,6 +213,8 @@ tasks::TaskOptions task_options(const PpoConfig& c) {
   o.sensor_lookahead = c.sensor_lookahead;
   o.transition_penalty = c.transition_penalty;
   o.arrival_speed_penalty = c.arrival_speed_penalty;
+  o.yaw_rate_penalty = c.yaw_rate_penalty;
+  o.yaw_rate_limit = c.yaw_rate_limit;
   return o;
 }
 

@@ -67,6 +67,8 @@ struct PpoConfig {
   // Plane task reward terms (PlaneEnvConfig; 0 = the paper's reward).
   float transition_penalty = 0.0f;
   float arrival_speed_penalty = 0.0f;
+  float yaw_rate_penalty = 0.0f;
+  float yaw_rate_limit = 1.5f;  // rad/s
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading

@@ -132,6 +132,8 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
     PlaneEnvConfig config;
     config.transition_penalty = options.transition_penalty;
     config.arrival_speed_penalty = options.arrival_speed_penalty;
+    config.yaw_rate_penalty = options.yaw_rate_penalty;
+    config.yaw_rate_limit = options.yaw_rate_limit;
     return make_vec_batch([d, ix, config] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix, config)); }, index, n);
   }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);

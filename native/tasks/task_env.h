@@ -32,6 +32,8 @@ struct TaskOptions {
   // The plane task's reward terms (PlaneEnvConfig; 0 = the paper's reward).
   float transition_penalty = 0.0f;
   float arrival_speed_penalty = 0.0f;
+  float yaw_rate_penalty = 0.0f;
+  float yaw_rate_limit = PlaneEnvConfig{}.yaw_rate_limit;
 };
 // The obstacle env's config for these options (reward, scene, sensor; the level is the env's default, 10).
 ObstacleEnvConfig obstacle_env_config(const TaskOptions& options);

@@ -24,6 +24,8 @@ const PlaneEnvConfig& checked(const PlaneEnvConfig& c) {
   if (!(c.transition_penalty >= 0.0f) || !std::isfinite(c.transition_penalty)) fail("transition_penalty must be >= 0");
   if (!(c.arrival_speed_penalty >= 0.0f) || !std::isfinite(c.arrival_speed_penalty))
     fail("arrival_speed_penalty must be >= 0");
+  if (!(c.yaw_rate_penalty >= 0.0f) || !std::isfinite(c.yaw_rate_penalty)) fail("yaw_rate_penalty must be >= 0");
+  if (!(c.yaw_rate_limit >= 0.0f) || !std::isfinite(c.yaw_rate_limit)) fail("yaw_rate_limit must be >= 0");
   return c;
 }
 
@@ -68,6 +70,10 @@ void PlaneEnv::observe(float* obs) const { observe_character_and_goal(obs, confi
 
 bool PlaneEnv::play_frame(StepInfo& info) {
   matcher_.advance(frames_.next());
+  if (config_.yaw_rate_penalty > 0.0f) {
+    const float over = std::abs(db_->root_angular_velocities[matcher_.frame()].y()) - config_.yaw_rate_limit;
+    if (over > 0.0f) penalty_ += config_.yaw_rate_penalty * over * over / frames_.per_step();
+  }
   if (!frames_.done()) return false;
   finish_step(config_.success_radius, config_.success_bonus, config_.max_steps, info);
   if (!info.action_invalid) info.reward -= penalty_;

@@ -25,6 +25,10 @@ struct PlaneEnvConfig {
   // Reward terms on how the step plays (0: off, the paper's reward):
   float transition_penalty = 0.0f;     // x mean squared jump of c (15 normalized dims) at the step's transition
   float arrival_speed_penalty = 0.0f;  // x root speed^2 (m/s) at success
+  // x mean over the step's frames of (|yaw rate| - yaw_rate_limit)^2 where above it (rad/s): turns faster
+  // than the data's p99 stay as rare as in the data.
+  float yaw_rate_penalty = 0.0f;
+  float yaw_rate_limit = 1.5f;
   MatcherConfig matcher = plane_env_default_matcher();
 };
 
@@ -46,7 +50,7 @@ class PlaneEnv : public GoalTask {
 
  private:
   PlaneEnvConfig config_;
-  float penalty_ = 0.0f;  // the step's transition term, taken off its reward when it finishes
+  float penalty_ = 0.0f;  // the step's transition and yaw terms, taken off its reward when it finishes
 };
 
 }  // namespace mmrl

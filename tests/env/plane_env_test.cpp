@@ -196,6 +196,44 @@ TEST_CASE("arrival term: success costs the square of the root speed it arrives a
   CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("arrival_speed_penalty"));
 }
 
+TEST_CASE("yaw term: the reward loses the turn rate above the limit, averaged over the step's frames", "[env][plane]") {
+  PlaneEnvConfig plain, terms;
+  plain.success_radius = terms.success_radius = 0.0f;
+  terms.yaw_rate_penalty = 2.0f;
+  terms.yaw_rate_limit = 0.3f;
+  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), terms);
+  std::mt19937_64 ra(9), rb(9);
+  a.reset(ra);
+  b.reset(rb);
+  double total = 0.0;
+  for (int i = 0; i < 12; ++i) {
+    auto act = current_trajectory(a);
+    for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.8f * std::sin(1.3f * i + k);  // turns
+    float query[feature::kDims];
+    StepInfo ib;
+    REQUIRE(b.begin_step(act.data(), query, ib));
+    b.start_step(b.search_index()->search(query), ib);
+    double expected = 0.0;
+    int frames = 0;
+    bool over = false;
+    do {
+      over = b.play_frame(ib);
+      const float w = std::abs(env_database().root_angular_velocities[b.matcher().frame()].y());
+      if (w > 0.3f) expected += 2.0 * (w - 0.3) * (w - 0.3);
+      ++frames;
+    } while (!over);
+    expected /= frames;
+    total += expected;
+    const StepInfo ia = a.step(act.data());
+    REQUIRE(a.matcher().frame() == b.matcher().frame());
+    CHECK(ib.reward == Approx(ia.reward - expected).margin(1e-5));
+  }
+  CHECK(total > 0.01);  // the steps did turn faster than the limit
+  PlaneEnvConfig bad;
+  bad.yaw_rate_limit = -0.5f;
+  CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("yaw_rate_limit"));
+}
+
 TEST_CASE("timeout at t >= max_steps (200)", "[env][plane]") {
   PlaneEnv env(env_database(), env_index());
   REQUIRE(env.config().max_steps == 200);
