@@ -211,10 +211,10 @@ tasks::TaskOptions task_options(const PpoConfig& c) {
   o.field.arena = c.obstacle_arena;
   o.field.max_speed = c.obstacle_max_speed;
   o.sensor_lookahead = c.sensor_lookahead;
-  o.transition_penalty = c.transition_penalty;
-  o.arrival_speed_penalty = c.arrival_speed_penalty;
-  o.yaw_rate_penalty = c.yaw_rate_penalty;
-  o.yaw_rate_limit = c.yaw_rate_limit;
+  o.terms.transition_penalty = c.transition_penalty;
+  o.terms.arrival_speed_penalty = c.arrival_speed_penalty;
+  o.terms.yaw_rate_penalty = c.yaw_rate_penalty;
+  o.terms.yaw_rate_limit = c.yaw_rate_limit;
   return o;
 }
 

@@ -64,7 +64,7 @@ struct PpoConfig {
   // Seconds ahead of the sensor's predicted planes (SensorConfig::lookahead); [] = the paper's sensor of the
   // discs now only (98 observed values). A policy's observation layout names them.
   std::vector<float> sensor_lookahead = {0.5f, 1.0f, 1.5f};
-  // Plane task reward terms (PlaneEnvConfig; 0 = the paper's reward).
+  // Reward terms beyond the paper's, both tasks (MotionTerms, shared/env/motion_terms.h; 0 = off).
   float transition_penalty = 0.0f;
   float arrival_speed_penalty = 0.0f;
   float yaw_rate_penalty = 0.0f;

@@ -118,6 +118,7 @@ ObstacleEnvConfig obstacle_env_config(const TaskOptions& options) {
   config.hit_reward = options.hit_reward;
   config.field = options.field;
   config.sensor.lookahead = options.sensor_lookahead;
+  config.terms = options.terms;
   return config;
 }
 
@@ -130,10 +131,7 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
     const Database* d = &db;
     const SearchIndex* ix = &index;
     PlaneEnvConfig config;
-    config.transition_penalty = options.transition_penalty;
-    config.arrival_speed_penalty = options.arrival_speed_penalty;
-    config.yaw_rate_penalty = options.yaw_rate_penalty;
-    config.yaw_rate_limit = options.yaw_rate_limit;
+    config.terms = options.terms;
     return make_vec_batch([d, ix, config] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix, config)); }, index, n);
   }
   return make_vec_batch(task_env_maker(env_name, db, index), index, n);

@@ -29,11 +29,7 @@ struct TaskOptions {
   bool curriculum = true;
   ObstacleFieldConfig field;  // the discs: count, arena, sizes, speed
   std::vector<float> sensor_lookahead = SensorConfig{}.lookahead;  // seconds of the predicted planes
-  // The plane task's reward terms (PlaneEnvConfig; 0 = the paper's reward).
-  float transition_penalty = 0.0f;
-  float arrival_speed_penalty = 0.0f;
-  float yaw_rate_penalty = 0.0f;
-  float yaw_rate_limit = PlaneEnvConfig{}.yaw_rate_limit;
+  MotionTerms terms;  // reward terms beyond the paper's, both tasks (0 = off)
 };
 // The obstacle env's config for these options (reward, scene, sensor; the level is the env's default, 10).
 ObstacleEnvConfig obstacle_env_config(const TaskOptions& options);

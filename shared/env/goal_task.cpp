@@ -73,14 +73,17 @@ MatcherConfig searching_only_when_asked(MatcherConfig m) {
 }  // namespace
 
 GoalTask::GoalTask(const Database& db, const SearchIndex& index, MatcherConfig matcher, float step_seconds,
-                   const char* task)
+                   const char* task, MotionTerms terms)
     : db_(&checked(db, task)),
       index_(&index),
       task_(task),
       matcher_(db, index, searching_only_when_asked(matcher)),
       start_frames_(searchable_start_frames(db, task)),
       step_seconds_(step_seconds),
-      frames_(step_seconds, db.fps) {}
+      frames_(step_seconds, db.fps),
+      terms_(terms) {
+  validate(terms_, task);
+}
 
 void GoalTask::start_episode(std::mt19937_64& g, float goal_area, float goal_min_distance) {
   reset_at_origin(matcher_, start_frames_, g);
@@ -109,8 +112,23 @@ bool GoalTask::begin_step(const float* action, float* query27, StepInfo& info) {
 }
 
 void GoalTask::start_step(const SearchResult& result, StepInfo& info) {
+  terms_cost_ = 0.0f;
   apply_search_result(*db_, matcher_, result, query_, info, task_);
   frames_.start();
+  if (info.action_invalid) return;
+  // query_ holds c of the frame that played before the step; the frame now playing is the searched one
+  // (or the same clip going on, whose c is that frame's next: a gap of about nothing).
+  const float* c = matcher_.current_feature() + feature::kCharacterBegin;
+  float gap = 0.0f;
+  for (int i = 0; i < feature::kCharacterDims; ++i)
+    gap += (c[i] - query_[feature::kCharacterBegin + i]) * (c[i] - query_[feature::kCharacterBegin + i]);
+  terms_cost_ = terms_.transition_penalty * gap / feature::kCharacterDims;
+}
+
+void GoalTask::frame_played() {
+  if (terms_.yaw_rate_penalty <= 0.0f) return;
+  const float over = std::abs(db_->root_angular_velocities[matcher_.frame()].y()) - terms_.yaw_rate_limit;
+  if (over > 0.0f) terms_cost_ += terms_.yaw_rate_penalty * over * over / frames_.per_step();
 }
 
 void GoalTask::finish_step(float success_radius, float success_bonus, int max_steps, StepInfo& info) {
@@ -122,6 +140,9 @@ void GoalTask::finish_step(float success_radius, float success_bonus, int max_st
     info.done = true;  // a collision ends the episode, and is no success
   else
     finish_goal_step(d, t_, success_radius, success_bonus, max_steps, info);
+  if (!info.action_invalid) info.reward -= terms_cost_;
+  if (info.success && terms_.arrival_speed_penalty > 0.0f)
+    info.reward -= terms_.arrival_speed_penalty * db_->root_velocities[matcher_.frame()].squaredNorm();
 }
 
 }  // namespace mmrl

@@ -7,6 +7,7 @@
 
 #include "shared/db/features.h"
 #include "shared/env/matching_step.h"
+#include "shared/env/motion_terms.h"
 
 namespace mmrl {
 
@@ -45,15 +46,19 @@ class GoalTask : public Env {
  protected:
   // `task` names the env in errors. The env searches once per step itself, so the matcher never
   // searches on its own (its search_interval is forced to 0).
-  GoalTask(const Database& db, const SearchIndex& index, MatcherConfig matcher, float step_seconds, const char* task);
+  GoalTask(const Database& db, const SearchIndex& index, MatcherConfig matcher, float step_seconds, const char* task,
+           MotionTerms terms = {});
   // A new episode: a random start frame and heading at the origin, a goal in the goal_area square.
   void start_episode(std::mt19937_64& g, float goal_area, float goal_min_distance);
   // A new episode from where the character stands (its pose and root kept), towards world_goal.
   void start_episode_here(const Vec3& world_goal);
   // obs[0..17): c of the frame playing, then the goal in the root frame * goal_obs_scale.
   void observe_character_and_goal(float* obs, float goal_obs_scale) const;
+  // After each frame the step plays (matcher_ advanced): the yaw term of terms_.
+  void frame_played();
   // The step's last frame has played: counts the step, adds exp(-|g|) to info.reward (nothing for a
-  // rejected action) and ends the episode on a collision (info.collision), success or timeout.
+  // rejected action) and ends the episode on a collision (info.collision), success or timeout; then takes
+  // the step's motion terms off (a rejected action: none; the arrival term only on success).
   void finish_step(float success_radius, float success_bonus, int max_steps, StepInfo& info);
 
   const Database* db_;
@@ -68,6 +73,8 @@ class GoalTask : public Env {
   float query_[feature::kDims] = {};        // its query, for start_step
   Vec3 goal_ = Vec3::Zero();
   int t_ = 0;
+  MotionTerms terms_;
+  float terms_cost_ = 0.0f;  // the step's transition and yaw terms so far
 };
 
 }  // namespace mmrl

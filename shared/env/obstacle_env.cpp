@@ -69,7 +69,7 @@ void validate(const ObstacleEnvConfig& c) { checked(c); }
 ObservationLayout obstacle_observation_layout(const ObstacleEnvConfig& c) { return obstacle_layout(checked(c)); }
 
 ObstacleEnv::ObstacleEnv(const Database& db, const SearchIndex& index, ObstacleEnvConfig config)
-    : GoalTask(db, index, checked(config).matcher, config.step_seconds, "ObstacleEnv"), config_(config) {
+    : GoalTask(db, index, checked(config).matcher, config.step_seconds, "ObstacleEnv", config.terms), config_(config) {
   config_.matcher = matcher_.config();
   layout_ = obstacle_layout(config_);
   rebuild_hash();
@@ -195,6 +195,7 @@ bool ObstacleEnv::play_frame(StepInfo& info) {
   const float dt = frames_.next();
   move_obstacles(obstacles_, config_.field.arena, dt, centre_);
   matcher_.advance(dt);
+  frame_played();
   info.collision = colliding();
   if (!frames_.done() && !info.collision) return false;
   rebuild_hash();

@@ -5,6 +5,7 @@
 #include "shared/env/curriculum.h"
 #include "shared/env/obstacle_hash.h"
 #include "shared/env/goal_task.h"
+#include "shared/env/motion_terms.h"
 #include "shared/env/plane_env.h"
 #include "shared/env/sensor.h"
 
@@ -24,6 +25,7 @@ struct ObstacleEnvConfig {
   ObstacleFieldConfig field;
   SensorConfig sensor;
   MatcherConfig matcher = plane_env_default_matcher();
+  MotionTerms terms;               // reward terms beyond the paper's (0: off)
 };
 
 void validate(const ObstacleEnvConfig& c);  // throws std::invalid_argument with the reason

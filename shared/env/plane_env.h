@@ -1,6 +1,7 @@
 #pragma once
 // The plane target-location task of the paper: a bare plane with one target.
 #include "shared/env/goal_task.h"
+#include "shared/env/motion_terms.h"
 
 namespace mmrl {
 
@@ -22,20 +23,14 @@ struct PlaneEnvConfig {
   float success_bonus = 50.0f;  // > 1/(1-gamma): reaching must beat hovering near the goal collecting exp(-|g|)
   int max_steps = 200;             // timeout at t >= max_steps
   float goal_obs_scale = 0.2f;     // goal (m) is multiplied by this in the observation
-  // Reward terms on how the step plays (0: off, the paper's reward):
-  float transition_penalty = 0.0f;     // x mean squared jump of c (15 normalized dims) at the step's transition
-  float arrival_speed_penalty = 0.0f;  // x root speed^2 (m/s) at success
-  // x mean over the step's frames of (|yaw rate| - yaw_rate_limit)^2 where above it (rad/s): turns faster
-  // than the data's p99 stay as rare as in the data.
-  float yaw_rate_penalty = 0.0f;
-  float yaw_rate_limit = 1.5f;
+  MotionTerms terms;               // reward terms beyond the paper's (0: off)
   MatcherConfig matcher = plane_env_default_matcher();
 };
 
 // Observation: [c (15, normalized feature of the frame playing), g (2: goal x,z in root frame * goal_obs_scale)].
 // Reward per step: exp(-|g|) (|g| = root ground distance to the goal after the step, metres);
-// + success_bonus and done when |g| < success_radius; done (timeout) when t >= max_steps.
-// A rejected (NaN/inf) action earns 0 and keeps playing the current frame for the step.
+// + success_bonus and done when |g| < success_radius; done (timeout) when t >= max_steps; minus the
+// motion terms (MotionTerms: 0 = the paper's reward). A rejected (NaN/inf) action earns 0 and keeps playing the current frame for the step.
 // Reset: random searchable frame, root at the origin with a random heading, goal uniform in
 // the goal_area square centred on the start, at least goal_min_distance away.
 class PlaneEnv : public GoalTask {
@@ -43,14 +38,12 @@ class PlaneEnv : public GoalTask {
   PlaneEnv(const Database& db, const SearchIndex& index, PlaneEnvConfig config = {});
   void reset(std::mt19937_64& rng) override;
   void observe(float* obs) const override;
-  void start_step(const SearchResult& result, StepInfo& info) override;
   bool play_frame(StepInfo& info) override;
   std::string name() const override { return "plane"; }
   const PlaneEnvConfig& config() const { return config_; }
 
  private:
   PlaneEnvConfig config_;
-  float penalty_ = 0.0f;  // the step's transition and yaw terms, taken off its reward when it finishes
 };
 
 }  // namespace mmrl

@@ -134,6 +134,50 @@ TEST_CASE("hit reward: exp(-|g|) + exp(-hits), without it exp(-|g|)", "[env][obs
   CHECK(clear.reward == Approx(std::exp(-a.goal_local().norm()) + 1.0f));
 }
 
+TEST_CASE("motion terms: the obstacle task takes the transition and yaw terms off its reward too", "[env][obstacles]") {
+  ObstacleEnvConfig plain, with;
+  with.terms.transition_penalty = 0.5f;
+  with.terms.yaw_rate_penalty = 2.0f;
+  with.terms.yaw_rate_limit = 0.3f;
+  ObstacleEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), with);
+  walking_start(a, 7);
+  walking_start(b, 7);
+  for (ObstacleEnv* e : {&a, &b}) e->set_scene({}, Vec3(30.0f, 0.0f, 30.0f));  // no disc, a far goal
+  double total = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    auto act = current_trajectory(a);
+    for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.8f * std::sin(1.3f * i + k);  // off the data: turns
+    const std::vector<float> before(b.matcher().current_feature(),
+                                    b.matcher().current_feature() + feature::kCharacterDims);
+    float query[feature::kDims];
+    StepInfo ib;
+    REQUIRE(b.begin_step(act.data(), query, ib));
+    b.start_step(b.search_index()->search(query), ib);
+    const float* c = b.matcher().current_feature();
+    double gap = 0.0;
+    for (int k = 0; k < feature::kCharacterDims; ++k) gap += (c[k] - before[k]) * (c[k] - before[k]);
+    double yaw = 0.0;
+    int frames = 0;
+    bool over = false;
+    do {
+      over = b.play_frame(ib);
+      const float w = std::abs(env_database().root_angular_velocities[b.matcher().frame()].y());
+      if (w > 0.3f) yaw += 2.0 * (w - 0.3) * (w - 0.3);
+      ++frames;
+    } while (!over);
+    const double expected = 0.5 * gap / feature::kCharacterDims + yaw / frames;
+    total += expected;
+    const StepInfo ia = a.step(act.data());
+    REQUIRE_FALSE(ia.done);
+    REQUIRE(a.matcher().frame() == b.matcher().frame());
+    CHECK(ib.reward == Approx(ia.reward - expected).margin(1e-5));
+  }
+  CHECK(total > 0.01);
+  ObstacleEnvConfig bad;
+  bad.terms.transition_penalty = -1.0f;
+  CHECK_THROWS_WITH(ObstacleEnv(env_database(), env_index(), bad), Catch::Contains("transition_penalty"));
+}
+
 TEST_CASE("obstacle episode ends on success or after max_steps", "[env][obstacles]") {
   ObstacleEnvConfig c;
   c.max_steps = 3;

@@ -133,10 +133,10 @@ TEST_CASE("success: inside success_radius ends the episode with the bonus", "[en
 }
 
 TEST_CASE("transition term: the reward loses the jump of c at the step's transition, not the frames", "[env][plane]") {
-  PlaneEnvConfig plain, terms;
-  plain.success_radius = terms.success_radius = 0.0f;
-  terms.transition_penalty = 0.5f;
-  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), terms);
+  PlaneEnvConfig plain, with;
+  plain.success_radius = with.success_radius = 0.0f;
+  with.terms.transition_penalty = 0.5f;
+  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), with);
   std::mt19937_64 ra(5), rb(5);
   a.reset(ra);
   b.reset(rb);
@@ -162,7 +162,7 @@ TEST_CASE("transition term: the reward loses the jump of c at the step's transit
   }
   CHECK(jumps >= 2);
   PlaneEnvConfig bad;
-  bad.transition_penalty = -1.0f;
+  bad.terms.transition_penalty = -1.0f;
   CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("transition_penalty"));
 }
 
@@ -171,7 +171,7 @@ TEST_CASE("arrival term: success costs the square of the root speed it arrives a
     PlaneEnvConfig config;
     config.success_radius = radius;
     config.success_bonus = 10.0f;
-    config.arrival_speed_penalty = penalty;
+    config.terms.arrival_speed_penalty = penalty;
     PlaneEnv env(env_database(), env_index(), config);
     std::mt19937_64 rng(seed);
     env.reset(rng);
@@ -192,16 +192,16 @@ TEST_CASE("arrival term: success costs the square of the root speed it arrives a
   auto [plain, d_plain, v_plain] = run(seed, d + 0.01f, 0.0f);
   CHECK(plain.reward == Approx(std::exp(-d_plain) + 10.0f).epsilon(1e-5));
   PlaneEnvConfig bad;
-  bad.arrival_speed_penalty = std::numeric_limits<float>::quiet_NaN();
+  bad.terms.arrival_speed_penalty = std::numeric_limits<float>::quiet_NaN();
   CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("arrival_speed_penalty"));
 }
 
 TEST_CASE("yaw term: the reward loses the turn rate above the limit, averaged over the step's frames", "[env][plane]") {
-  PlaneEnvConfig plain, terms;
-  plain.success_radius = terms.success_radius = 0.0f;
-  terms.yaw_rate_penalty = 2.0f;
-  terms.yaw_rate_limit = 0.3f;
-  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), terms);
+  PlaneEnvConfig plain, with;
+  plain.success_radius = with.success_radius = 0.0f;
+  with.terms.yaw_rate_penalty = 2.0f;
+  with.terms.yaw_rate_limit = 0.3f;
+  PlaneEnv a(env_database(), env_index(), plain), b(env_database(), env_index(), with);
   std::mt19937_64 ra(9), rb(9);
   a.reset(ra);
   b.reset(rb);
@@ -230,7 +230,7 @@ TEST_CASE("yaw term: the reward loses the turn rate above the limit, averaged ov
   }
   CHECK(total > 0.01);  // the steps did turn faster than the limit
   PlaneEnvConfig bad;
-  bad.yaw_rate_limit = -0.5f;
+  bad.terms.yaw_rate_limit = -0.5f;
   CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("yaw_rate_limit"));
 }
 
