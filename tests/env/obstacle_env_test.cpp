@@ -12,6 +12,8 @@
 using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
+using mmrl::test::MeasuredStep;
+using mmrl::test::step_measuring_terms;
 using mmrl::test::disc;
 using mmrl::test::walking_start;
 
@@ -147,30 +149,13 @@ TEST_CASE("motion terms: the obstacle task takes the transition and yaw terms of
   for (int i = 0; i < 10; ++i) {
     auto act = current_trajectory(a);
     for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.8f * std::sin(1.3f * i + k);  // off the data: turns
-    const std::vector<float> before(b.matcher().current_feature(),
-                                    b.matcher().current_feature() + feature::kCharacterDims);
-    float query[feature::kDims];
-    StepInfo ib;
-    REQUIRE(b.begin_step(act.data(), query, ib));
-    b.start_step(b.search_index()->search(query), ib);
-    const float* c = b.matcher().current_feature();
-    double gap = 0.0;
-    for (int k = 0; k < feature::kCharacterDims; ++k) gap += (c[k] - before[k]) * (c[k] - before[k]);
-    double yaw = 0.0;
-    int frames = 0;
-    bool over = false;
-    do {
-      over = b.play_frame(ib);
-      const float w = std::abs(env_database().root_angular_velocities[b.matcher().frame()].y());
-      if (w > 0.3f) yaw += 2.0 * (w - 0.3) * (w - 0.3);
-      ++frames;
-    } while (!over);
-    const double expected = 0.5 * gap / feature::kCharacterDims + yaw / frames;
+    const MeasuredStep mb = step_measuring_terms(b, act.data(), 0.3f);
+    const double expected = 0.5 * mb.jump / feature::kCharacterDims + 2.0 * mb.yaw_over;
     total += expected;
     const StepInfo ia = a.step(act.data());
     REQUIRE_FALSE(ia.done);
     REQUIRE(a.matcher().frame() == b.matcher().frame());
-    CHECK(ib.reward == Approx(ia.reward - expected).margin(1e-5));
+    CHECK(mb.info.reward == Approx(ia.reward - expected).margin(1e-5));
   }
   CHECK(total > 0.01);
   ObstacleEnvConfig bad;

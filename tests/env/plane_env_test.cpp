@@ -8,12 +8,13 @@
 
 #include "env_fixture.h"
 #include "shared/db/features.h"
-#include "shared/env/matching_step.h"
 #include "shared/env/plane_env.h"
 
 using namespace mmrl;
 using mmrl::test::env_database;
 using mmrl::test::env_index;
+using mmrl::test::MeasuredStep;
+using mmrl::test::step_measuring_terms;
 
 namespace {
 constexpr float kPi = 3.14159265358979f;
@@ -144,21 +145,11 @@ TEST_CASE("transition term: the reward loses the jump of c at the step's transit
   for (int i = 0; i < 8; ++i) {
     auto act = current_trajectory(a);
     for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.8f * std::sin(1.7f * i + k);  // off the data: transitions
-    const std::vector<float> before(b.matcher().current_feature(),
-                                    b.matcher().current_feature() + feature::kCharacterDims);
-    // b's step split as Env::step does, to see the frame it starts on.
-    float query[feature::kDims];
-    StepInfo ib;
-    REQUIRE(b.begin_step(act.data(), query, ib));
-    b.start_step(b.search_index()->search(query), ib);
-    const float* c = b.matcher().current_feature();
-    double gap = 0.0;
-    for (int k = 0; k < feature::kCharacterDims; ++k) gap += (c[k] - before[k]) * (c[k] - before[k]);
-    jumps += gap > 1e-3;
-    while (!b.play_frame(ib)) {}
+    const MeasuredStep mb = step_measuring_terms(b, act.data(), 0.0f);
+    jumps += mb.jump > 1e-3;
     const StepInfo ia = a.step(act.data());  // the same frames: the term changes the reward only
     REQUIRE(a.matcher().frame() == b.matcher().frame());
-    CHECK(ib.reward == Approx(ia.reward - 0.5 * gap / feature::kCharacterDims).margin(1e-5));
+    CHECK(mb.info.reward == Approx(ia.reward - 0.5 * mb.jump / feature::kCharacterDims).margin(1e-5));
   }
   CHECK(jumps >= 2);
   PlaneEnvConfig bad;
@@ -209,26 +200,13 @@ TEST_CASE("yaw term: the reward loses the turn rate above the limit, averaged ov
   for (int i = 0; i < 12; ++i) {
     auto act = current_trajectory(a);
     for (int k = 0; k < ActionLayout::kSize; ++k) act[k] += 0.8f * std::sin(1.3f * i + k);  // turns
-    float query[feature::kDims];
-    StepInfo ib;
-    REQUIRE(b.begin_step(act.data(), query, ib));
-    b.start_step(b.search_index()->search(query), ib);
-    double expected = 0.0;
-    int frames = 0;
-    bool over = false;
-    do {
-      over = b.play_frame(ib);
-      const float w = std::abs(env_database().root_angular_velocities[b.matcher().frame()].y());
-      if (w > 0.3f) expected += 2.0 * (w - 0.3) * (w - 0.3);
-      ++frames;
-    } while (!over);
-    expected /= frames;
-    total += expected;
+    const MeasuredStep mb = step_measuring_terms(b, act.data(), 0.3f);
+    total += mb.yaw_over;
     const StepInfo ia = a.step(act.data());
     REQUIRE(a.matcher().frame() == b.matcher().frame());
-    CHECK(ib.reward == Approx(ia.reward - expected).margin(1e-5));
+    CHECK(mb.info.reward == Approx(ia.reward - 2.0 * mb.yaw_over).margin(1e-5));
   }
-  CHECK(total > 0.01);  // the steps did turn faster than the limit
+  CHECK(total > 0.005);  // the steps did turn faster than the limit
   PlaneEnvConfig bad;
   bad.terms.yaw_rate_limit = -0.5f;
   CHECK_THROWS_WITH(PlaneEnv(env_database(), env_index(), bad), Catch::Contains("yaw_rate_limit"));
