@@ -33,8 +33,8 @@ void for_each_field(Config& c, F&& f) {
   f("obstacle_max_speed", c.obstacle_max_speed); f("sensor_lookahead", c.sensor_lookahead);
   f("teacher", c.teacher); f("teacher_labels", c.teacher_labels); f("bc_coef", c.bc_coef); f("bc_steps", c.bc_steps);
   f("teacher_momentum", c.teacher_momentum);
-  f("transition_penalty", c.transition_penalty); f("arrival_speed_penalty", c.arrival_speed_penalty);
-  f("yaw_rate_penalty", c.yaw_rate_penalty); f("yaw_rate_limit", c.yaw_rate_limit);
+  f("transition_penalty", c.terms.transition_penalty); f("arrival_speed_penalty", c.terms.arrival_speed_penalty);
+  f("yaw_rate_penalty", c.terms.yaw_rate_penalty); f("yaw_rate_limit", c.terms.yaw_rate_limit);
 }
 
 // Whether the JSON number fits integer type T (nlohmann would wrap or clamp it, UB for floats).
@@ -181,11 +181,12 @@ void validate(const PpoConfig& c) {
   need(c.bc_coef >= 0 && std::isfinite(c.bc_coef), "bc_coef must be >= 0");
   need(c.bc_steps >= 0, "bc_steps must be >= 0");
   need(c.teacher_momentum >= 0 && c.teacher_momentum < 1, "teacher_momentum must be in [0, 1)");
-  need(std::isfinite(c.transition_penalty) && c.transition_penalty >= 0 && c.transition_penalty <= 100 &&
-           std::isfinite(c.arrival_speed_penalty) && c.arrival_speed_penalty >= 0 && c.arrival_speed_penalty <= 100,
+  const MotionTerms& t = c.terms;
+  need(std::isfinite(t.transition_penalty) && t.transition_penalty >= 0 && t.transition_penalty <= 100 &&
+           std::isfinite(t.arrival_speed_penalty) && t.arrival_speed_penalty >= 0 && t.arrival_speed_penalty <= 100,
        "transition_penalty and arrival_speed_penalty must be in 0..100");
-  need(std::isfinite(c.yaw_rate_penalty) && c.yaw_rate_penalty >= 0 && c.yaw_rate_penalty <= 100 &&
-           std::isfinite(c.yaw_rate_limit) && c.yaw_rate_limit >= 0 && c.yaw_rate_limit <= 100,
+  need(std::isfinite(t.yaw_rate_penalty) && t.yaw_rate_penalty >= 0 && t.yaw_rate_penalty <= 100 &&
+           std::isfinite(t.yaw_rate_limit) && t.yaw_rate_limit >= 0 && t.yaw_rate_limit <= 100,
        "yaw_rate_penalty and yaw_rate_limit must be in 0..100");
   need(c.obstacle_count <= 10000 && c.obstacle_arena <= 1000 && c.obstacle_max_speed <= 100,
        "obstacle_count must be at most 10000, obstacle_arena at most 1000 m, obstacle_max_speed at most 100 m/s");
@@ -211,10 +212,7 @@ tasks::TaskOptions task_options(const PpoConfig& c) {
   o.field.arena = c.obstacle_arena;
   o.field.max_speed = c.obstacle_max_speed;
   o.sensor_lookahead = c.sensor_lookahead;
-  o.terms.transition_penalty = c.transition_penalty;
-  o.terms.arrival_speed_penalty = c.arrival_speed_penalty;
-  o.terms.yaw_rate_penalty = c.yaw_rate_penalty;
-  o.terms.yaw_rate_limit = c.yaw_rate_limit;
+  o.terms = c.terms;
   return o;
 }
 

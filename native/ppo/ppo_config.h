@@ -64,11 +64,9 @@ struct PpoConfig {
   // Seconds ahead of the sensor's predicted planes (SensorConfig::lookahead); [] = the paper's sensor of the
   // discs now only (98 observed values). A policy's observation layout names them.
   std::vector<float> sensor_lookahead = {0.5f, 1.0f, 1.5f};
-  // Reward terms beyond the paper's, both tasks (MotionTerms, shared/env/motion_terms.h; 0 = off).
-  float transition_penalty = 0.0f;
-  float arrival_speed_penalty = 0.0f;
-  float yaw_rate_penalty = 0.0f;
-  float yaw_rate_limit = 1.5f;  // rad/s
+  // Reward terms beyond the paper's, both tasks (shared/env/motion_terms.h; 0 = off). Keys by their own names:
+  // transition_penalty, yaw_rate_penalty, yaw_rate_limit, arrival_speed_penalty.
+  MotionTerms terms;
 
   // Teacher (beyond the paper): "" = none, "planner" = the look-ahead planner labels
   // teacher_labels states per iteration and a behaviour-cloning term, weight bc_coef fading

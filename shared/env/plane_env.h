@@ -30,7 +30,8 @@ struct PlaneEnvConfig {
 // Observation: [c (15, normalized feature of the frame playing), g (2: goal x,z in root frame * goal_obs_scale)].
 // Reward per step: exp(-|g|) (|g| = root ground distance to the goal after the step, metres);
 // + success_bonus and done when |g| < success_radius; done (timeout) when t >= max_steps; minus the
-// motion terms (MotionTerms: 0 = the paper's reward). A rejected (NaN/inf) action earns 0 and keeps playing the current frame for the step.
+// motion terms (MotionTerms: 0 = the paper's reward).
+// A rejected (NaN/inf) action earns 0 and keeps playing the current frame for the step.
 // Reset: random searchable frame, root at the origin with a random heading, goal uniform in
 // the goal_area square centred on the start, at least goal_min_distance away.
 class PlaneEnv : public GoalTask {
