@@ -94,20 +94,6 @@ std::unique_ptr<BatchEnv> make_vec_batch(EnvMaker make, const SearchIndex& index
   return std::make_unique<VecBatch>(std::move(make), index, n);
 }
 
-EnvMaker task_env_maker(const std::string& env_name, const Database& db, const SearchIndex& index) {
-  if (env_name == "plane") {
-    const Database* d = &db;
-    const SearchIndex* ix = &index;
-    return [d, ix] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix)); };
-  }
-  if (env_name == "obstacles") {  // level 10, hit reward on; make_task_batch adds the curriculum
-    const Database* d = &db;
-    const SearchIndex* ix = &index;
-    return [d, ix] { return std::unique_ptr<Env>(new ObstacleEnv(*d, *ix)); };
-  }
-  throw std::runtime_error("unknown env '" + env_name + "' (known: plane, obstacles)");
-}
-
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n) {
   return make_task_batch(env_name, db, index, n, TaskOptions{});
@@ -134,7 +120,7 @@ std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Dat
     config.terms = options.terms;
     return make_vec_batch([d, ix, config] { return std::unique_ptr<Env>(new PlaneEnv(*d, *ix, config)); }, index, n);
   }
-  return make_vec_batch(task_env_maker(env_name, db, index), index, n);
+  throw std::runtime_error("unknown env '" + env_name + "' (known: plane, obstacles)");
 }
 
 std::unique_ptr<BatchEnv> make_eval_batch(const std::string& env_name, const Database& db, const SearchIndex& index,

@@ -17,8 +17,7 @@ using EnvMaker = std::function<std::unique_ptr<Env>()>;
 
 // n envs made by `make`, stepped by a VecEnv (one batched search per step).
 std::unique_ptr<BatchEnv> make_vec_batch(EnvMaker make, const SearchIndex& index, int n);
-// Env by name over a database: "plane" (and "obstacles" once its env exists). Throws on unknown names.
-EnvMaker task_env_maker(const std::string& env_name, const Database& db, const SearchIndex& index);
+// The task by name ("plane" or "obstacles") with default options; throws on unknown names.
 std::unique_ptr<BatchEnv> make_task_batch(const std::string& env_name, const Database& db,
                                           const SearchIndex& index, int n);
 
