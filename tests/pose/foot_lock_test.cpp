@@ -20,6 +20,23 @@ int both_feet_down(const Database& db) {
   return -1;
 }
 
+// The first frame with both feet down, its global pose, and that pose with the whole body moved `metres`
+// forward: the animation's body drifting over a planted foot, as after a transition that lands later in a stance.
+struct DriftingStance {
+  int frame = -1;
+  std::vector<Vec3> P0;
+  std::vector<Quat> R0;
+  Vec3 forward = Vec3::UnitZ();
+  explicit DriftingStance(const Database& db) : frame(both_feet_down(db)), P0(db.joints()), R0(db.joints()) {
+    if (frame < 0) return;
+    database_global_pose(db, frame, false, P0.data(), R0.data());
+    forward = R0[0] * Vec3::UnitZ();
+  }
+  void moved(float metres, std::vector<Vec3>& P, std::vector<Quat>& R) const {
+    for (size_t j = 0; j < P0.size(); ++j) P[j] = P0[j] + forward * metres, R[j] = R0[j];
+  }
+};
+
 }  // namespace
 
 TEST_CASE("foot lock: planted feet stay put, skate drops, the legs keep their lengths", "[pose][footlock]") {
@@ -118,19 +135,21 @@ TEST_CASE("skinning: the rest pose maps to itself, a posed skeleton moves every 
   }
 }
 
-// The animation's body drifts forward over a planted foot, as after a transition that lands later in a stance:
-// the held toe ends up behind what the straight leg reaches.
+// The body drifts forward over the planted foot (DriftingStance): the held toe ends up behind what the straight
+// leg reaches.
 TEST_CASE("foot lock: a toe held behind the leg's reach stays on its lock, the heel lifting at most toe_pivot_max",
           "[pose][footlock]") {
   const Database& db = pose_db();
   const int J = db.joints(), toe = db.roles.left_toe;
   REQUIRE(toe >= 0);
-  const int f = both_feet_down(db);  // the foot is under the body
+  const DriftingStance stance(db);  // the foot is under the body
+  const int f = stance.frame;
   REQUIRE(f >= 0);
-  std::vector<Vec3> P0(J), P(J);
-  std::vector<Quat> R0(J), R(J);
-  database_global_pose(db, f, false, P0.data(), R0.data());
-  const Vec3 forward = R0[0] * Vec3::UnitZ();
+  const std::vector<Vec3>& P0 = stance.P0;
+  const std::vector<Quat>& R0 = stance.R0;
+  const Vec3 forward = stance.forward;
+  std::vector<Vec3> P(J);
+  std::vector<Quat> R(J);
   FootLockConfig config;
   FootLock lock(db, config);
   const float dt = 1.0f / db.fps;
@@ -138,7 +157,7 @@ TEST_CASE("foot lock: a toe held behind the leg's reach stays on its lock, the h
   int frames = 0;
   // 35 cm over 0.6 s: within the unlock radius, beyond the straight leg's reach.
   for (int k = 0; k <= 35; ++k, ++frames) {
-    for (int j = 0; j < J; ++j) P[j] = P0[j] + forward * (0.01f * k), R[j] = R0[j];
+    stance.moved(0.01f * k, P, R);
     lock.apply(f, dt, P.data(), R.data());
     REQUIRE(lock.locked(0));
     worst_off = std::max<double>(worst_off, (P[toe] - lock.lock_point(0)).norm());
@@ -163,20 +182,19 @@ TEST_CASE("foot lock: a toe held behind the leg's reach stays on its lock, the h
 TEST_CASE("foot lock: toe_pivot_max bounds the turn, a lock out of reach even then lets the toe go", "[pose][footlock]") {
   const Database& db = pose_db();
   const int J = db.joints(), toe = db.roles.left_toe;
-  const int f = both_feet_down(db);  // the foot is under the body
+  const DriftingStance stance(db);  // the foot is under the body
+  const int f = stance.frame;
   REQUIRE(f >= 0);
-  std::vector<Vec3> P0(J), P(J);
-  std::vector<Quat> R0(J), R(J);
-  database_global_pose(db, f, false, P0.data(), R0.data());
-  const Vec3 forward = R0[0] * Vec3::UnitZ();
+  std::vector<Vec3> P(J);
+  std::vector<Quat> R(J);
   FootLockConfig config;
   config.toe_pivot_max = 0.2f;
   FootLock lock(db, config);
   double worst_turn = 0, last_off = 0;
   for (int k = 0; k <= 35; ++k) {
-    for (int j = 0; j < J; ++j) P[j] = P0[j] + forward * (0.01f * k), R[j] = R0[j];
+    stance.moved(0.01f * k, P, R);
     lock.apply(f, 1.0f / db.fps, P.data(), R.data());
-    worst_turn = std::max<double>(worst_turn, R[db.roles.left_foot].angularDistance(R0[db.roles.left_foot]));
+    worst_turn = std::max<double>(worst_turn, R[db.roles.left_foot].angularDistance(stance.R0[db.roles.left_foot]));
     last_off = (P[toe] - lock.lock_point(0)).norm();
   }
   INFO("turn " << worst_turn << " rad, toe off its lock " << last_off << " m");
