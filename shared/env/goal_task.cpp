@@ -105,6 +105,13 @@ void GoalTask::observe_character_and_goal(float* obs, float goal_obs_scale) cons
   obs[feature::kCharacterDims + 1] = g.y();
 }
 
+void add_character_and_goal_slices(ObservationLayout& l) {
+  l.slices.push_back({"character", 0, feature::kCharacterDims,
+                      "c: normalized feature dims 0..14 of the frame playing: left foot position, right foot "
+                      "position, left foot velocity, right foot velocity, hip velocity (x,y,z each, root frame)"});
+  l.slices.push_back({"goal", feature::kCharacterDims, 2, "g: goal (x, z) in the root frame, metres * goal_obs_scale"});
+}
+
 bool GoalTask::begin_step(const float* action, float* query27, StepInfo& info) {
   if (!begin_matching_step(*db_, matcher_, action, action_, query27, info)) return false;
   std::copy(query27, query27 + feature::kDims, query_);

@@ -35,10 +35,7 @@ const ObstacleEnvConfig& checked(const ObstacleEnvConfig& c) {
 
 ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
   ObservationLayout l;
-  l.slices.push_back({"character", 0, feature::kCharacterDims,
-                      "c: normalized feature dims 0..14 of the frame playing: left foot position, right foot "
-                      "position, left foot velocity, right foot velocity, hip velocity (x,y,z each, root frame)"});
-  l.slices.push_back({"goal", feature::kCharacterDims, 2, "g: goal (x, z) in the root frame, metres * goal_obs_scale"});
+  add_character_and_goal_slices(l);
   std::string sensor_text =
       "o: occupancy grid in the root frame, sensor[row * cells + col] = fraction of the cell inside "
       "obstacles; cell centre x = (col - (cells-1)/2) * cell_size (left), z = (row - (cells-1)/2) * "

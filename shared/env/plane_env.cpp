@@ -27,11 +27,7 @@ const PlaneEnvConfig& checked(const PlaneEnvConfig& c) {
 
 ObservationLayout plane_layout(const PlaneEnvConfig& c) {
   ObservationLayout l;
-  l.slices.push_back({"character", 0, feature::kCharacterDims,
-                      "c: normalized feature dims 0..14 of the frame playing: left foot position, right foot "
-                      "position, left foot velocity, right foot velocity, hip velocity (x,y,z each, root frame)"});
-  l.slices.push_back({"goal", feature::kCharacterDims, 2,
-                      "g: goal (x, z) in the root frame, metres * goal_obs_scale"});
+  add_character_and_goal_slices(l);
   l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
   l.params.push_back({"step_seconds", c.step_seconds});
   l.params.push_back({"success_radius", c.success_radius});
