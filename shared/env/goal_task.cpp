@@ -105,11 +105,17 @@ void GoalTask::observe_character_and_goal(float* obs, float goal_obs_scale) cons
   obs[feature::kCharacterDims + 1] = g.y();
 }
 
-void add_character_and_goal_slices(ObservationLayout& l) {
+ObservationLayout goal_task_layout(float goal_obs_scale, float step_seconds, float success_radius, int max_steps) {
+  ObservationLayout l;
   l.slices.push_back({"character", 0, feature::kCharacterDims,
                       "c: normalized feature dims 0..14 of the frame playing: left foot position, right foot "
                       "position, left foot velocity, right foot velocity, hip velocity (x,y,z each, root frame)"});
   l.slices.push_back({"goal", feature::kCharacterDims, 2, "g: goal (x, z) in the root frame, metres * goal_obs_scale"});
+  l.params.push_back({"goal_obs_scale", goal_obs_scale});
+  l.params.push_back({"step_seconds", step_seconds});
+  l.params.push_back({"success_radius", success_radius});
+  l.params.push_back({"max_steps", max_steps});
+  return l;
 }
 
 bool GoalTask::begin_step(const float* action, float* query27, StepInfo& info) {

@@ -24,8 +24,9 @@ Vec2 goal_in_root_frame(const Matcher& matcher, const Vec3& goal);
 void finish_goal_step(float goal_distance, int t, float success_radius, float success_bonus, int max_steps,
                       StepInfo& info);
 
-// The observation's first two slices, c and g (GoalTask::observe_character_and_goal writes them).
-void add_character_and_goal_slices(ObservationLayout& layout);
+// The layout both tasks start from: the slices c and g (GoalTask::observe_character_and_goal writes them)
+// and the params goal_obs_scale, step_seconds, success_radius, max_steps.
+ObservationLayout goal_task_layout(float goal_obs_scale, float step_seconds, float success_radius, int max_steps);
 
 // The base of both tasks. Each RL step: begin_step sanitizes the action (kept in `action_`) and builds
 // the query; start_step transitions to the searched frame; the task's play_frame plays the step's

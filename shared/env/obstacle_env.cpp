@@ -34,8 +34,7 @@ const ObstacleEnvConfig& checked(const ObstacleEnvConfig& c) {
 }
 
 ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
-  ObservationLayout l;
-  add_character_and_goal_slices(l);
+  ObservationLayout l = goal_task_layout(c.goal_obs_scale, c.step_seconds, c.success_radius, c.max_steps);
   std::string sensor_text =
       "o: occupancy grid in the root frame, sensor[row * cells + col] = fraction of the cell inside "
       "obstacles; cell centre x = (col - (cells-1)/2) * cell_size (left), z = (row - (cells-1)/2) * "
@@ -44,10 +43,6 @@ ObservationLayout obstacle_layout(const ObstacleEnvConfig& c) {
     sensor_text += "; then one occupancy plane per sensor_lookahead_j (seconds): the same grid, in the root frame "
                    "now, over the obstacles moved on by their velocity for that time (bouncing off the walls)";
   l.slices.push_back({"sensor", feature::kCharacterDims + 2, c.sensor.size(), sensor_text});
-  l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
-  l.params.push_back({"step_seconds", c.step_seconds});
-  l.params.push_back({"success_radius", c.success_radius});
-  l.params.push_back({"max_steps", c.max_steps});
   l.params.push_back({"sensor_cells", c.sensor.cells});
   l.params.push_back({"sensor_cell_size", c.sensor.cell_size});
   l.params.push_back({"sensor_forward_offset", c.sensor.forward_offset});

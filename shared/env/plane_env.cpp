@@ -26,13 +26,7 @@ const PlaneEnvConfig& checked(const PlaneEnvConfig& c) {
 }
 
 ObservationLayout plane_layout(const PlaneEnvConfig& c) {
-  ObservationLayout l;
-  add_character_and_goal_slices(l);
-  l.params.push_back({"goal_obs_scale", c.goal_obs_scale});
-  l.params.push_back({"step_seconds", c.step_seconds});
-  l.params.push_back({"success_radius", c.success_radius});
-  l.params.push_back({"max_steps", c.max_steps});
-  return l;
+  return goal_task_layout(c.goal_obs_scale, c.step_seconds, c.success_radius, c.max_steps);
 }
 
 }  // namespace
